@@ -1,0 +1,95 @@
+"""Tables of runs against theory (`fvsph compare`)."""
+
+import json
+from pathlib import Path
+
+from fvsph_cli.analysis.runs import load_run
+from fvsph_cli.analysis.shocktube import tube_errors, tube_setup
+from fvsph_cli.analysis.slab import slab_metrics, slab_setup
+
+
+def method_label(case: dict) -> str:
+    solver = case["solver"]
+    if solver["method"] == "fvsph" and solver["fvsph"]["form"] != "consistent":
+        return f"fvsph-{solver['fvsph']['form']}"
+    return solver["method"]
+
+
+def run_metrics(outdir: Path) -> dict:
+    """Metrics of the final snapshot (and the worst front error over all snapshots)."""
+    case, snaps = load_run(outdir)
+    summary_file = Path(outdir) / "summary.json"
+    summary = json.loads(summary_file.read_text()) if summary_file.exists() else {}
+    base = {
+        "run": str(outdir),
+        "method": method_label(case),
+        "n_particles": int(snaps[-1]["id"].shape[0]),
+        "status": summary.get("status", "?"),
+        "wall_s": summary.get("wall_s"),
+        "energy_error": summary.get("energy", {}).get("relative_error"),
+        "mass_error": summary.get("mass", {}).get("relative_error"),
+    }
+    if any(m["eos"] == "jwl" for m in case["materials"].values()):
+        setup = slab_setup(case)
+        per_time = [slab_metrics(s, setup) for s in snaps if s["time"] > setup.t_det]
+        final = per_time[-1]
+        base.update(kind="slab", final=final, times=per_time)
+        base["front_error_spacings_max"] = max(abs(m["front_error_spacings"]) for m in per_time)
+        base["cj_jwl"] = {"p": setup.cj_jwl.p, "rho": setup.cj_jwl.rho, "u": setup.cj_jwl.u}
+        base["cj_k3"] = {"p": setup.cj_k3.p, "rho": setup.cj_k3.rho, "u": setup.cj_k3.u}
+    else:
+        base.update(kind="tube", final=tube_errors(snaps[-1], tube_setup(case)))
+    return base
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:+.1f}%"
+
+
+def slab_table(rows: list[dict]) -> str:
+    head = (
+        "| run | method | N | p_peak GPa | vs JWL | vs k=3 | rho_peak | vs JWL | vs k=3 "
+        "| u_peak m/s | vs JWL | vs k=3 | L1 rho | L1 u | L1 p | front err (dx) | energy err |"
+    )
+    lines = [head, "|" + "---|" * 17]
+    for r in rows:
+        f = r["final"]
+        j, k = f["cj_jwl_error"], f["cj_k3_error"]
+        lines.append(
+            f"| {r['run']} | {r['method']} | {r['n_particles']} "
+            f"| {f['peak_pressure'] / 1e9:.2f} | {_pct(j['pressure'])} | {_pct(k['pressure'])} "
+            f"| {f['peak_density']:.0f} | {_pct(j['density'])} | {_pct(k['density'])} "
+            f"| {f['peak_velocity']:.0f} | {_pct(j['velocity'])} | {_pct(k['velocity'])} "
+            f"| {f['l1_density']:.4f} | {f['l1_velocity']:.4f} | {f['l1_pressure']:.4f} "
+            f"| {r['front_error_spacings_max']:.2f} | {r['energy_error']:.1e} |"
+        )
+    return "\n".join(lines)
+
+
+def tube_table(rows: list[dict]) -> str:
+    lines = ["| run | method | N | t | L1 density | L1 velocity | L1 pressure |", "|" + "---|" * 7]
+    for r in rows:
+        f = r["final"]
+        lines.append(
+            f"| {r['run']} | {r['method']} | {r['n_particles']} | {f['time']:.3g} "
+            f"| {f['l1_density']:.4f} | {f['l1_velocity']:.4f} | {f['l1_pressure']:.4f} |"
+        )
+    return "\n".join(lines)
+
+
+def compare_text(rows: list[dict]) -> str:
+    parts = []
+    slabs = [r for r in rows if r["kind"] == "slab"]
+    tubes = [r for r in rows if r["kind"] == "tube"]
+    if slabs:
+        cj, k3 = slabs[0]["cj_jwl"], slabs[0]["cj_k3"]
+        parts.append(
+            f"CJ (JWL): p {cj['p'] / 1e9:.2f} GPa, rho {cj['rho']:.1f} kg/m3, u {cj['u']:.1f} m/s; "
+            f"CJ (k = 3): p {k3['p'] / 1e9:.2f} GPa, rho {k3['rho']:.1f} kg/m3, "
+            f"u {k3['u']:.1f} m/s. Peaks and L1 errors at the final time; L1 against the exact "
+            "Taylor wave."
+        )
+        parts.append(slab_table(slabs))
+    if tubes:
+        parts.append(tube_table(tubes))
+    return "\n\n".join(parts)

@@ -1,0 +1,102 @@
+"""Figures: the seed's Fig. 2 (1D slab profiles over time) and shock-tube profiles."""
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from fvsph_cli.analysis.runs import load_run  # noqa: E402
+from fvsph_cli.analysis.shocktube import tube_setup  # noqa: E402
+from fvsph_cli.analysis.slab import slab_setup  # noqa: E402
+from fvsph_cli.analysis.riemann import exact_riemann  # noqa: E402
+
+PANELS = (
+    ("density", "density (kg/m³)", 1.0),
+    ("velocity", "velocity (m/s)", 1.0),
+    ("pressure", "pressure (GPa)", 1e-9),
+)
+
+
+def _field(snap: dict, name: str) -> np.ndarray:
+    return snap["velocity"][:, 0] if name == "velocity" else snap[name]
+
+
+def plot_slab(outdir: Path, png: Path, title: str | None = None) -> Path:
+    """Fig. 2 of the seed: density, velocity and pressure along the slab at every snapshot,
+    with the CJ values (k = 3 model and JWL) and the exact Taylor wave overlaid."""
+    case, snaps = load_run(outdir)
+    setup = slab_setup(case)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
+    exact_key = {"density": "rho", "velocity": "u", "pressure": "p"}
+    cj = {
+        "density": (setup.cj_jwl.rho, setup.cj_k3.rho),
+        "velocity": (setup.cj_jwl.u, setup.cj_k3.u),
+        "pressure": (setup.cj_jwl.p, setup.cj_k3.p),
+    }
+    for ax, (name, label, scale) in zip(axes, PANELS, strict=True):
+        for k, snap in enumerate(snaps):
+            if snap["time"] <= setup.t_det:
+                continue
+            x = snap["position"][:, 0] * 1e3
+            order = np.argsort(x)
+            ax.plot(x[order], _field(snap, name)[order] * scale, "-", lw=0.9, color="C0",
+                    label="SPH" if k == 1 else None)
+            xe = np.linspace(min(x.min(), 0.0), x.max(), 800) / 1e3
+            ex = setup.exact.profile(xe - setup.x_det, snap["time"] - setup.t_det)
+            ax.plot(xe * 1e3, ex[exact_key[name]] * scale, "--", lw=0.7, color="k",
+                    label="exact (Taylor wave)" if k == 1 else None)
+        ax.axhline(cj[name][0] * scale, color="C3", lw=2.0, label="CJ (JWL)")
+        ax.axhline(cj[name][1] * scale, color="C2", lw=2.0, ls=":", label="CJ (k = 3)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper left", fontsize=8)
+    axes[-1].set_xlabel("x (mm)")
+    solver = case["solver"]
+    method = solver["method"] + (
+        f" ({solver['fvsph']['form']})" if solver["method"] == "fvsph" else ""
+    )
+    n = sum(len(s["id"]) for s in snaps[:1])
+    axes[0].set_title(title or f"{case.get('title', '')}: {method}, {n} particles")
+    fig.tight_layout()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return png
+
+
+def plot_tube(outdir: Path, png: Path, title: str | None = None) -> Path:
+    """Density, velocity and pressure of the last snapshot against the exact Riemann solution."""
+    case, snaps = load_run(outdir)
+    setup = tube_setup(case)
+    snap = snaps[-1]
+    fig, axes = plt.subplots(3, 1, figsize=(7, 9), sharex=True)
+    x = snap["position"][:, 0]
+    xe = np.linspace(x.min(), x.max(), 2000)
+    ex = exact_riemann(*setup.left, *setup.right, setup.gamma, xe, snap["time"], setup.x0)
+    for ax, (name, label, _), key in zip(axes, PANELS, ("rho", "u", "p"), strict=True):
+        ax.plot(x, _field(snap, name), ".", ms=3, label="SPH")
+        ax.plot(xe, ex[key], "k-", lw=0.8, label="exact")
+        ax.set_ylabel(label.split(" (")[0])
+        ax.grid(alpha=0.3)
+    axes[0].legend()
+    axes[-1].set_xlabel("x")
+    axes[0].set_title(title or f"{case.get('title', '')}: {case['solver']['method']}, "
+                      f"t = {snap['time']:.3g}")
+    fig.tight_layout()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return png
+
+
+def plot_run(outdir: Path, png: Path | None = None) -> Path:
+    """Pick the figure that fits the run: a detonation slab or a shock tube."""
+    case, _ = load_run(outdir)
+    has_jwl = any(m["eos"] == "jwl" for m in case["materials"].values())
+    if case["domain"]["dimension"] != 1:
+        raise ValueError("plots of 2D/3D runs are not available yet")
+    png = png or Path(outdir) / ("fig2.png" if has_jwl else "profiles.png")
+    return (plot_slab if has_jwl else plot_tube)(Path(outdir), png)

@@ -1,0 +1,55 @@
+"""Error norms of a 1D ideal-gas shock tube (two bodies meeting at a diaphragm) against the
+exact Riemann solution.
+
+L1 norm (a volume-weighted mean absolute error over a window that the end rarefactions of a
+finite tube have not reached): L1_q = sum_i |q_i - q_exact(x_i)| V_i / sum_i V_i, V_i = m_i/rho_i.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fvsph_cli.analysis.riemann import exact_riemann
+
+
+@dataclass(frozen=True)
+class TubeSetup:
+    left: tuple[float, float, float]  # rho, u, p
+    right: tuple[float, float, float]
+    gamma: float
+    x0: float  # diaphragm, m
+    window: tuple[float, float]  # where the norms are taken
+
+
+def tube_setup(case: dict, window: tuple[float, float] | None = None) -> TubeSetup:
+    """The Riemann problem posed by a 1D case of two ideal-gas bodies side by side."""
+    bodies = sorted(case["bodies"], key=lambda b: b["shape"]["x0"])
+    if case["domain"]["dimension"] != 1 or len(bodies) != 2:
+        raise ValueError("shock-tube analysis needs a 1D case of two bodies")
+    mats = [case["materials"][b["material"]] for b in bodies]
+    if any(m["eos"] != "ideal_gas" for m in mats) or mats[0]["gamma"] != mats[1]["gamma"]:
+        raise ValueError("shock-tube analysis needs two ideal-gas bodies with one gamma")
+    left, right = ((b["rho"], b["v"][0], b["p"]) for b in bodies)
+    x0 = bodies[0]["shape"]["x1"]
+    if window is None:
+        # half the shorter of the two chambers on each side of the diaphragm
+        half = 0.5 * min(x0 - bodies[0]["shape"]["x0"], bodies[1]["shape"]["x1"] - x0)
+        window = (x0 - half, x0 + half)
+    return TubeSetup(tuple(left), tuple(right), float(mats[0]["gamma"]), float(x0), window)
+
+
+def tube_errors(snap: dict, setup: TubeSetup) -> dict:
+    """L1 errors of density, velocity and pressure at the snapshot's time."""
+    x = snap["position"][:, 0]
+    inside = (x >= setup.window[0]) & (x <= setup.window[1])
+    ex = exact_riemann(*setup.left, *setup.right, setup.gamma, x[inside], snap["time"], setup.x0)
+    vol = snap["mass"][inside] / snap["density"][inside]
+    fields = {
+        "density": (snap["density"][inside], ex["rho"]),
+        "velocity": (snap["velocity"][inside, 0], ex["u"]),
+        "pressure": (snap["pressure"][inside], ex["p"]),
+    }
+    out = {"time": snap["time"], "n_in_window": int(inside.sum())}
+    for name, (q, qe) in fields.items():
+        out[f"l1_{name}"] = float((np.abs(q - qe) * vol).sum() / vol.sum())
+    return out

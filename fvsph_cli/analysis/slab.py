@@ -1,0 +1,107 @@
+"""Error metrics of a 1D detonation run against theory: front position, CJ values, Taylor wave.
+
+Metrics (relative L1 over the particles behind the exact front, as issue 6 defines them):
+  l1_q = sum_i |q_i - q_exact(x_i)| / sum_i |q_exact(x_i)|, q in density, velocity, pressure.
+The exact solution is the Taylor wave on the JWL CJ isentrope with the case's lit-end boundary
+(rigid wall if domain.symmetry has "x", else free), lit at the first detonator.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fvsph_cli.analysis.cj import JWL, CJState, cj_jwl, cj_k_model
+from fvsph_cli.analysis.taylor import TaylorWave
+
+
+@dataclass(frozen=True)
+class SlabSetup:
+    jwl: JWL
+    D_burn: float  # m/s, the programmed-burn speed of the case
+    x_det: float  # m
+    t_det: float  # s
+    wall: bool
+    spacing: float  # m
+    cj_jwl: CJState
+    cj_k3: CJState
+    exact: TaylorWave
+
+
+def slab_setup(case: dict) -> SlabSetup:
+    """Theory for a 1D slab case: one explosive body lit by its first detonator at one end."""
+    if case["domain"]["dimension"] != 1:
+        raise ValueError("slab analysis needs a 1D case")
+    body = next(b for b in case["bodies"] if case["materials"][b["material"]]["eos"] == "jwl")
+    mat = case["materials"][body["material"]]
+    jwl = JWL.from_case(mat)
+    det = case["detonators"][0]
+    x_det = float(det["position"][0])
+    wall = "x" in case["domain"]["symmetry"] and abs(x_det) < 1e-12
+    cj = cj_jwl(jwl)
+    return SlabSetup(
+        jwl=jwl,
+        D_burn=float(mat["D"]),
+        x_det=x_det,
+        t_det=float(det["time"]),
+        wall=wall,
+        spacing=float(body["spacing"]),
+        cj_jwl=cj,
+        cj_k3=cj_k_model(jwl.rho0, jwl.D, 3.0),
+        exact=TaylorWave(jwl, wall=wall, cj=cj),
+    )
+
+
+def front_position(x: np.ndarray, p: np.ndarray) -> float:
+    """Leading edge of the pressure pulse: where p falls through half its maximum, interpolated."""
+    order = np.argsort(x)
+    xs, ps = x[order], p[order]
+    half = 0.5 * ps.max()
+    k = np.nonzero(ps >= half)[0][-1]
+    if k + 1 >= xs.shape[0]:
+        return float(xs[k])
+    # linear interpolation between the last particle above half and the next one
+    w = (ps[k] - half) / (ps[k] - ps[k + 1])
+    return float(xs[k] + w * (xs[k + 1] - xs[k]))
+
+
+def relative_l1(q: np.ndarray, q_exact: np.ndarray) -> float:
+    denom = np.abs(q_exact).sum()
+    return float(np.abs(q - q_exact).sum() / denom) if denom > 0 else float("nan")
+
+
+def slab_metrics(snap: dict, setup: SlabSetup) -> dict:
+    """Front, peak values and L1 profile errors of one snapshot."""
+    t = snap["time"] - setup.t_det
+    x = snap["position"][:, 0]
+    u = snap["velocity"][:, 0]
+    rho, p = snap["density"], snap["pressure"]
+    out = {"time": snap["time"], "step": snap["step"]}
+    if t <= 0:
+        return out
+    front = front_position(x, p)
+    expected = setup.x_det + setup.D_burn * t
+    out.update(
+        front=front,
+        front_expected=expected,
+        front_error_spacings=(front - expected) / setup.spacing,
+        peak_pressure=float(p.max()),
+        peak_density=float(rho.max()),
+        peak_velocity=float(u.max()),
+    )
+    xi = x - setup.x_det
+    behind = xi <= setup.exact.front_speed * t
+    if setup.wall:
+        behind &= xi >= 0.0
+    ex = setup.exact.profile(xi[behind], t)
+    out.update(
+        l1_density=relative_l1(rho[behind], ex["rho"]),
+        l1_velocity=relative_l1(u[behind], ex["u"]),
+        l1_pressure=relative_l1(p[behind], ex["p"]),
+    )
+    for tag, cj in (("jwl", setup.cj_jwl), ("k3", setup.cj_k3)):
+        out[f"cj_{tag}_error"] = {
+            "pressure": out["peak_pressure"] / cj.p - 1.0,
+            "density": out["peak_density"] / cj.rho - 1.0,
+            "velocity": out["peak_velocity"] / cj.u - 1.0,
+        }
+    return out

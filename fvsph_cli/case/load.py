@@ -1,0 +1,502 @@
+"""Read, override, validate and resolve case files (see schema.py for the keys).
+
+Validation walks the schema in its order (title, domain, materials, bodies, detonators, burn,
+solver, output; within a table: unknown keys in file order, then the schema's keys in order)
+and raises a `CaseError` at the first problem.  Rules that tie values together are the
+`_HOOKS` below, run on a table once its own keys are valid.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+import re
+import tomllib
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any
+
+import tomli_w
+
+from . import schema
+from .errors import CaseError
+from .schema import BOOL, FLOAT, INT, OMIT, STR, VECTOR, Array, Derived, Key, Map, Node, Table
+
+KeyPath = tuple[str | int, ...]
+
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
+_NAME_RULE = "letters, digits, '_' and '-', not starting with a digit"
+_SET_SOURCE = "--set"
+
+
+def dotted(path: Iterable[str | int]) -> str:
+    return ".".join(str(p) for p in path)
+
+
+def _suggest(name: str, names: Iterable[str]) -> str:
+    by_lower = {n.lower(): n for n in names}
+    match = difflib.get_close_matches(name.lower(), list(by_lower), n=1, cutoff=0.6)
+    return f"; did you mean {by_lower[match[0]]!r}?" if match else ""
+
+
+# --------------------------------------------------------------------------- public API
+
+
+def load_case(path: str | Path, overrides: Iterable[str] = ()) -> dict:
+    """Read a case file, apply ``--set`` overrides, validate it and return the resolved case."""
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise CaseError(f"cannot read the case file: {exc.strerror or exc}", source=source) from exc
+    except UnicodeDecodeError as exc:
+        raise CaseError(f"the case file is not UTF-8 text: {exc}", source=source) from exc
+    return loads_case(text, overrides, source)
+
+
+def loads_case(text: str, overrides: Iterable[str] = (), source: str = "<string>") -> dict:
+    """Like `load_case`, from TOML text; `source` names it in error messages."""
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise CaseError(f"TOML syntax error: {exc}", source=source) from exc
+    overrides = list(overrides)
+    raw = apply_overrides(raw, overrides)
+    try:
+        return _Validator(source).resolve(raw)
+    except CaseError as exc:
+        raise _blame_override(exc, overrides) from None
+
+
+def apply_overrides(raw: dict, overrides: Iterable[str]) -> dict:
+    """Return a copy of `raw` with each ``key.path=value`` override applied, in order.
+
+    The value is parsed as a TOML value (``0.3``, ``"standard"``, ``[0.0, 1.0]``); if it is
+    not valid TOML it is taken as a bare string, unless it starts with a quote or bracket (then
+    it is a `CaseError`).  Integer parts index lists (``bodies.0.spacing``); an index past the
+    end of a list is a `CaseError`.  A key missing from a table is added (and validated later,
+    like the file).  Setting one key of an exclusive pair of the schema removes the other:
+    ``bodies.N.spacing`` removes ``bodies.N.particles`` and vice versa; ``output.every`` and
+    ``output.times`` likewise.  Errors have source ``"--set"``.
+    """
+    out = copy.deepcopy(raw)
+    for item in overrides:
+        _apply_one(out, item)
+    return out
+
+
+def dump_case(case: dict) -> str:
+    """TOML text of a (resolved) case; `loads_case` reads it back to the same dict."""
+    return tomli_w.dumps(case)
+
+
+# --------------------------------------------------------------------------- overrides
+
+
+def _apply_one(raw: dict, item: str) -> None:
+    key, sep, text = item.partition("=")
+    parts = [p.strip() for p in key.split(".")]
+    if not sep or not all(parts):
+        allowed = "key.path=value, e.g. solver.cfl=0.3"
+        raise CaseError("expected key.path=value", "", item, allowed, _SET_SOURCE)
+    value = _parse_value(text.strip(), dotted(parts))
+    container: dict | list = raw
+    for i, part in enumerate(parts[:-1]):
+        container = _step(container, part, parts[: i + 1], parts[i + 1])
+    _assign(container, parts, value)
+
+
+def _parse_value(text: str, path: str) -> Any:
+    try:
+        parsed = tomllib.loads(f"v = {text}")
+    except tomllib.TOMLDecodeError as exc:
+        if text.startswith(('"', "'", "[", "{")):
+            allowed = 'a TOML value, e.g. 0.3, "standard", [0.0, 1.0]'
+            raise CaseError(f"bad TOML value: {exc}", path, text, allowed, _SET_SOURCE) from None
+        return text
+    return parsed["v"] if list(parsed) == ["v"] else text
+
+
+def _index(container: list, part: str, path: list[str]) -> int:
+    if not part.isdigit():
+        raise CaseError("expected a list index", dotted(path), part, "0, 1, ...", _SET_SOURCE)
+    index = int(part)
+    if index >= len(container):
+        allowed = f"index 0..{len(container) - 1}" if container else "none (the list is empty)"
+        raise CaseError("index past the end of the list", dotted(path), index, allowed, _SET_SOURCE)
+    return index
+
+
+def _step(container: dict | list, part: str, path: list[str], following: str) -> dict | list:
+    if isinstance(container, list):
+        child = container[_index(container, part, path)]
+    else:
+        if part not in container:
+            container[part] = [] if following.isdigit() else {}
+        child = container[part]
+    if not isinstance(child, (dict, list)):
+        problem = "is not a table or list; cannot set a key inside it"
+        raise CaseError(problem, dotted(path), child, "a table", _SET_SOURCE)
+    return child
+
+
+def _assign(container: dict | list, parts: list[str], value: Any) -> None:
+    last = parts[-1]
+    if isinstance(container, list):
+        container[_index(container, last, parts)] = value
+        return
+    container[last] = value
+    table = schema.node_at(parts[:-1])
+    for pair in table.exclusive if isinstance(table, Table) else ():
+        if last in pair:
+            other = pair[1] if last == pair[0] else pair[0]
+            container.pop(other, None)
+
+
+def _blame_override(exc: CaseError, overrides: list[str]) -> CaseError:
+    """Name the --set override that touched the bad key, if any."""
+    for item in reversed(overrides):
+        key = dotted(p.strip() for p in item.partition("=")[0].split("."))
+        touched = exc.path == key or exc.path.startswith(key + ".")
+        parent = bool(exc.path) and key.startswith(exc.path + ".")
+        if touched or parent:
+            return exc.with_source(f"{exc.source} (with --set {item})")
+    return exc
+
+
+# --------------------------------------------------------------------------- validation
+
+
+class _Validator:
+    """Walks a raw case along the schema; `root` is the resolved case built so far."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.root: dict = {}
+
+    def fail(self, path: KeyPath, problem: str, value: Any = None, allowed: str = "") -> None:
+        raise CaseError(problem, dotted(path), value, allowed, self.source)
+
+    @property
+    def dimension(self) -> int:
+        return self.root["domain"]["dimension"]
+
+    def resolve(self, raw: dict) -> dict:
+        self.root = {}
+        self.table(raw, schema.ROOT, (), (), out=self.root)
+        return self.root
+
+    # ---- nodes
+
+    def node(self, value: Any, node: Node, path: KeyPath, pattern: KeyPath) -> Any:
+        pre = _PRE_HOOKS.get(dotted(pattern))
+        if pre is not None:
+            value = pre(self, value, path)
+        if isinstance(node, Key):
+            out = self.key(value, node, path)
+        elif isinstance(node, Table):
+            out = self.table(value, node, path, pattern)
+        elif isinstance(node, Map):
+            out = self.map(value, node, path, pattern)
+        else:
+            out = self.array(value, node, path, pattern)
+        hook = _HOOKS.get(dotted(pattern))
+        return out if hook is None else hook(self, out, path)
+
+    def member(self, raw: dict, node: Node, path: KeyPath, pattern: KeyPath, out: dict) -> None:
+        name = node.name
+        p, q = path + (name,), pattern + (name,)
+        if name in raw:
+            out[name] = self.node(raw[name], node, p, q)
+        elif node.required:
+            self.fail(p, "missing required key", None, _allowed(node, self))
+        elif isinstance(node, Key):
+            if not isinstance(node.default, Derived) and node.default is not OMIT:
+                out[name] = copy.deepcopy(node.default)
+        else:
+            out[name] = self.node([] if isinstance(node, Array) else {}, node, p, q)
+
+    def table(
+        self, raw: Any, table: Table, path: KeyPath, pattern: KeyPath, out: dict | None = None
+    ) -> dict:
+        if not isinstance(raw, dict):
+            self.fail(path, "expected a table", raw, "table")
+        out = {} if out is None else out
+        variant = None
+        if table.tag:
+            if table.tag not in raw:  # a misspelt tag is reported as an unknown key first
+                self.unknown(raw, table.all_names(), path, "")
+            variant = self.variant(raw, table, path)
+        nodes = list(table.keys) + list(variant.keys if variant else ())
+        where = f" for {table.tag} = {variant.name!r}" if variant else ""
+        self.unknown(raw, [n.name for n in nodes], path, where)
+        for node in nodes:
+            self.member(raw, node, path, pattern, out)
+        if variant is not None:
+            self.check_variant(out, table, variant, path)
+        return out
+
+    def unknown(self, raw: dict, names: list[str], path: KeyPath, where: str) -> None:
+        for name in raw:
+            if name not in names:
+                problem = f"unknown key{where}{_suggest(name, names)}"
+                self.fail(path + (name,), problem, None, ", ".join(names))
+
+    def variant(self, raw: dict, table: Table, path: KeyPath) -> schema.Variant:
+        tag = table.member(table.tag)
+        if table.tag not in raw:
+            self.fail(path + (table.tag,), "missing required key", None, tag.allowed())
+        return table.variant(self.key(raw[table.tag], tag, path + (table.tag,)))
+
+    def check_variant(self, out: dict, table: Table, variant: schema.Variant, path: KeyPath):
+        if self.dimension not in variant.dims:
+            fits = [v.name for v in table.variants if self.dimension in v.dims]
+            dims = ", ".join(str(d) for d in variant.dims)
+            problem = f"needs domain.dimension in {{{dims}}}, but domain.dimension = "
+            allowed = ", ".join(repr(n) for n in fits) or "none yet for this dimension"
+            self.fail(path + (table.tag,), problem + str(self.dimension), variant.name, allowed)
+        for a, b in variant.increasing:
+            lo, hi = _as_list(out[a]), _as_list(out[b])
+            if not all(x < y for x, y in zip(lo, hi, strict=True)):
+                self.fail(path + (b,), f"must be greater than {a}", out[b], f"{b} > {out[a]!r}")
+
+    def map(self, raw: Any, node: Map, path: KeyPath, pattern: KeyPath) -> dict:
+        if not isinstance(raw, dict):
+            self.fail(path, "expected a table of named tables", raw, f"[{dotted(path)}.NAME]")
+        if node.required and not raw:
+            self.fail(path, "needs at least one entry", raw, f"[{dotted(path)}.NAME] tables")
+        out = {}
+        for name, item in raw.items():
+            if not _NAME.match(name):
+                self.fail(path + (name,), "bad name", name, _NAME_RULE)
+            out[name] = self.node(item, node.item, path + (name,), pattern + ("*",))
+        return out
+
+    def array(self, raw: Any, node: Array, path: KeyPath, pattern: KeyPath) -> list:
+        if not isinstance(raw, list):
+            self.fail(path, "expected an array of tables", raw, f"[[{dotted(path)}]] tables")
+        if node.required and not raw:
+            self.fail(path, "needs at least one entry", raw, f"[[{dotted(path)}]] tables")
+        return [self.node(v, node.item, path + (i,), pattern + ("*",)) for i, v in enumerate(raw)]
+
+    # ---- keys
+
+    def key(self, value: Any, key: Key, path: KeyPath) -> Any:
+        if key.type in (INT, FLOAT, STR, BOOL):
+            return self.scalar(value, key, path, key.type)
+        allowed = _allowed(key, self)
+        if not isinstance(value, list):
+            self.fail(path, "expected a list", value, allowed)
+        if key.type == VECTOR and len(value) != self.dimension:
+            n = self.dimension
+            problem = f"must have {n} component{'s' * (n != 1)} (domain.dimension = {n})"
+            self.fail(path, problem, value, allowed)
+        out = [
+            self.scalar(v, key, path + (i,), schema.SCALAR_TYPES[key.type])
+            for i, v in enumerate(value)
+        ]
+        if key.unique:
+            for i, v in enumerate(out):
+                if v in out[:i]:
+                    self.fail(path + (i,), "duplicate value", v, allowed)
+        return out
+
+    def scalar(self, value: Any, key: Key, path: KeyPath, kind: str) -> Any:
+        allowed = _allowed(key, self)
+        if kind == STR:
+            return self.string(value, key, path, allowed)
+        if kind == BOOL:
+            if not isinstance(value, bool):
+                self.fail(path, "expected true or false", value, allowed)
+            return value
+        number = (int,) if kind == INT else (int, float)
+        if isinstance(value, bool) or not isinstance(value, number):
+            note = " (true/false is not a number)" if isinstance(value, bool) else ""
+            self.fail(path, f"expected {kind}{note}", value, allowed)
+        number = self.finite(value, path, allowed) if kind == FLOAT else value
+        interval = key.interval
+        if interval is not None and not interval.contains(number):
+            self.fail(path, f"must be {interval.describe()}", value, allowed)
+        return number
+
+    def finite(self, value: int | float, path: KeyPath, allowed: str) -> float:
+        try:
+            result = float(value)
+        except OverflowError:
+            result = math.inf
+        if not math.isfinite(result):
+            self.fail(path, "must be finite", value, allowed)
+        return result
+
+    def string(self, value: Any, key: Key, path: KeyPath, allowed: str) -> str:
+        if not isinstance(value, str):
+            self.fail(path, "expected str", value, allowed)
+        if key.choices and value not in key.choices:
+            self.fail(path, f"unknown value{_suggest(value, key.choices)}", value, allowed)
+        return value
+
+
+def _allowed(node: Node, validator: _Validator) -> str:
+    if isinstance(node, Key):
+        dimension = validator.root.get("domain", {}).get("dimension")
+        return node.allowed(dimension)
+    if isinstance(node, Map):
+        return f"[{node.name}.NAME] tables"
+    if isinstance(node, Array):
+        return f"[[{node.name}]] tables"
+    return "table"
+
+
+def _as_list(value: Any) -> list:
+    return value if isinstance(value, list) else [value]
+
+
+def _ordered(values: dict, table: Table) -> dict:
+    """`values` in the schema's key order (for readable resolved cases)."""
+    names = table.all_names()
+    return {k: values[k] for k in sorted(values, key=names.index)}
+
+
+# --------------------------------------------------------------------------- hooks
+
+
+def _check_domain(v: _Validator, domain: dict, path: KeyPath) -> dict:
+    axes = "xyz"[: domain["dimension"]]
+    for i, axis in enumerate(domain["symmetry"]):
+        if axis not in axes:
+            need = "xyz".index(axis) + 1
+            problem = f"axis {axis!r} needs domain.dimension >= {need}"
+            v.fail(path + ("symmetry", i), problem, axis, ", ".join(repr(a) for a in axes))
+    return domain
+
+
+def _expand_preset(v: _Validator, raw: Any, path: KeyPath) -> Any:
+    if not isinstance(raw, dict) or "preset" not in raw:
+        return raw
+    name = v.key(raw["preset"], schema.MATERIAL.member("preset"), path + ("preset",))
+    return {**schema.PRESETS[name], **raw}
+
+
+def _finish_body(v: _Validator, body: dict, path: KeyPath) -> dict:
+    materials = v.root["materials"]
+    if body["material"] not in materials:
+        names = ", ".join(repr(n) for n in materials)
+        v.fail(path + ("material",), "no such material", body["material"], names)
+    _resolve_count(v, body, path)
+    material = materials[body["material"]]
+    _INITIAL_STATE[material["eos"]](v, body, material, path)
+    body.setdefault("v", [0.0] * v.dimension)
+    return _ordered(body, schema.BODY)
+
+
+def _resolve_count(v: _Validator, body: dict, path: KeyPath) -> None:
+    if "particles" not in body and "spacing" not in body:
+        allowed = "particles (int >= 1) or spacing (float > 0)"
+        v.fail(path, "give particles or spacing", None, allowed)
+    dim = v.dimension
+    size = _shape_size(body["shape"])
+    if "spacing" in body:
+        count = max(1, round(size / body["spacing"] ** dim))
+        if body.setdefault("particles", count) != count:
+            given = {"particles": body["particles"], "spacing": body["spacing"]}
+            problem = f"give particles or spacing, not both (this spacing gives {count} particles)"
+            v.fail(path, problem, given, "particles (int >= 1) or spacing (float > 0)")
+    else:
+        ratio = size / body["particles"]
+        body["spacing"] = ratio if dim == 1 else ratio ** (1.0 / dim)
+
+
+def _shape_size(shape: dict) -> float:
+    measure = schema.SHAPE.variant(shape["kind"]).measure
+    if measure is None:
+        raise NotImplementedError(f"shape kind {shape['kind']!r} has no measure in the schema")
+    return measure(shape)
+
+
+def _jwl_state(v: _Validator, body: dict, material: dict, path: KeyPath) -> None:
+    if body.get("p", 0.0) != 0.0:
+        problem = "not allowed on an explosive (jwl) body: pressure follows from the EOS and burn"
+        v.fail(path + ("p",), problem, body["p"], "omit p (or 0.0)")
+    body["p"] = 0.0
+    body.setdefault("rho", material["rho0"])
+    body.setdefault("u", material["e0"])
+
+
+def _ideal_gas_state(v: _Validator, body: dict, material: dict, path: KeyPath) -> None:
+    rho = body.setdefault("rho", material["rho0"])
+    gm1 = material["gamma"] - 1.0
+    if "p" in body and "u" in body:
+        if not math.isclose(body["p"], gm1 * rho * body["u"], rel_tol=1e-9, abs_tol=0.0):
+            given = {"p": body["p"], "u": body["u"]}
+            v.fail(path, "give p or u, not both (they disagree)", given, "p or u")
+    elif "u" in body:
+        body["p"] = gm1 * rho * body["u"]
+    else:
+        body.setdefault("p", material["p0"])
+        body["u"] = body["p"] / (gm1 * rho)
+
+
+_INITIAL_STATE: dict[str, Callable[[_Validator, dict, dict, KeyPath], None]] = {
+    "jwl": _jwl_state,
+    "ideal_gas": _ideal_gas_state,
+}
+
+
+def _finish_detonator(v: _Validator, det: dict, path: KeyPath) -> dict:
+    if det["kind"] != "plane":
+        return det
+    normal = det.get("normal", [1.0, 0.0, 0.0][: v.dimension])
+    norm = math.hypot(*normal)
+    if norm == 0.0:
+        v.fail(path + ("normal",), "must be non-zero", normal, "a non-zero vector")
+    det["normal"] = normal if abs(norm - 1.0) <= 1e-12 else [x / norm for x in normal]
+    return det
+
+
+def _check_detonators(v: _Validator, detonators: list, path: KeyPath) -> list:
+    materials = v.root["materials"]
+    explosive = [
+        (i, b["material"])
+        for i, b in enumerate(v.root["bodies"])
+        if materials[b["material"]]["eos"] in schema.EXPLOSIVE_EOS
+    ]
+    if explosive and not detonators:
+        i, name = explosive[0]
+        problem = f"explosive body bodies.{i} (material {name!r}) would never light"
+        v.fail(path, problem, detonators, "at least one [[detonators]] entry")
+    if detonators and not explosive:
+        problem = "detonators given but no body is explosive (eos = 'jwl')"
+        v.fail(path, problem, None, "no [[detonators]] without an explosive body")
+    return detonators
+
+
+def _finish_output(v: _Validator, output: dict, path: KeyPath) -> dict:
+    t_end = v.root["solver"]["t_end"]
+    times = output["times"]
+    if "every" in output and times:
+        given = {"every": output["every"], "times": times}
+        v.fail(path, "give every or times, not both", given, "every (float > 0) or times")
+    for i, t in enumerate(times):
+        if t > t_end:
+            v.fail(path + ("times", i), "is past solver.t_end", t, f"float in [0, {t_end!r}]")
+        if i and t <= times[i - 1]:
+            v.fail(path + ("times", i), "must be greater than the previous time", t)
+    if times:
+        output.pop("every", None)
+    else:
+        output.setdefault("every", t_end / 10.0)
+    return _ordered(output, schema.OUTPUT)
+
+
+Hook = Callable[[_Validator, Any, KeyPath], Any]
+
+_PRE_HOOKS: dict[str, Hook] = {"materials.*": _expand_preset}
+
+_HOOKS: dict[str, Hook] = {
+    "domain": _check_domain,
+    "bodies.*": _finish_body,
+    "detonators.*": _finish_detonator,
+    "detonators": _check_detonators,
+    "output": _finish_output,
+}

@@ -1,0 +1,681 @@
+"""The case-file schema: every key with its type, default, unit, bounds and meaning.
+
+The schema is plain data: a `Key` is one value, a `Table` a set of keys (optionally with
+`Variant`s chosen by a tag key such as ``kind`` or ``eos``), a `Map` a table of named tables
+(``[materials.NAME]``) and an `Array` an array of tables (``[[bodies]]``).  The loader in
+``load.py`` walks this data; rules that tie several tables together live there.
+
+Adding a key is one `Key(...)` entry; adding a shape kind is one `Variant(...)` in `SHAPE_KINDS`.
+
+``python -m fvsph_cli.case.schema > docs/case-reference.md`` writes the reference manual.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import sys
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Any
+
+
+class _Marker:
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    def __repr__(self) -> str:
+        return self.name
+
+
+REQUIRED = _Marker("REQUIRED")  # the key must be given
+OMIT = _Marker("OMIT")  # optional; absent from the resolved case unless given
+
+
+@dataclass(frozen=True)
+class Derived:
+    """A default the loader computes from other values; `text` says how."""
+
+    text: str
+
+
+STR, INT, FLOAT, BOOL = "str", "int", "float", "bool"
+STRS, FLOATS, VECTOR = "list[str]", "list[float]", "vector"  # vector: `dimension` floats
+SCALAR_TYPES = {STR: STR, INT: INT, FLOAT: FLOAT, BOOL: BOOL, STRS: STR, FLOATS: FLOAT, VECTOR: FLOAT}
+
+_INTERVAL = re.compile(r"^([\[(])\s*([^,\s]+)\s*,\s*([^,\s]+)\s*([\])])$")
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """A closed, open or half-open interval; infinite ends are written ``inf``."""
+
+    lo: float
+    hi: float
+    lo_closed: bool
+    hi_closed: bool
+
+    @classmethod
+    def parse(cls, text: str) -> Bounds:
+        match = _INTERVAL.match(text)
+        if not match:
+            raise ValueError(f"bad interval {text!r}")
+        left, lo, hi, right = match.groups()
+        return cls(float(lo), float(hi), left == "[", right == "]")
+
+    def contains(self, x: float) -> bool:
+        above = x >= self.lo if self.lo_closed else x > self.lo
+        below = x <= self.hi if self.hi_closed else x < self.hi
+        return above and below
+
+    def describe(self) -> str:
+        """``> 0``, ``>= 0`` or ``in (0, 2]``."""
+        if math.isinf(self.hi):
+            return (">= " if self.lo_closed else "> ") + _num(self.lo)
+        left = "[" if self.lo_closed else "("
+        right = "]" if self.hi_closed else ")"
+        return f"in {left}{_num(self.lo)}, {_num(self.hi)}{right}"
+
+
+def _num(x: float) -> str:
+    return str(int(x)) if x == int(x) and abs(x) < 1e15 else repr(x)
+
+
+@dataclass(frozen=True)
+class Key:
+    """One value: `type` is one of STR, INT, FLOAT, STRS, FLOATS, VECTOR."""
+
+    name: str
+    type: str
+    default: Any = REQUIRED
+    unit: str = ""
+    doc: str = ""
+    bounds: str = ""  # interval for numbers (each element of a list), e.g. "(0, 2]"
+    choices: tuple[str, ...] = ()  # allowed strings (each element of a list)
+    unique: bool = False  # lists: no value twice
+
+    def __post_init__(self) -> None:
+        if self.type not in SCALAR_TYPES:
+            raise ValueError(f"key {self.name!r}: unknown type {self.type!r}")
+        if self.bounds:
+            Bounds.parse(self.bounds)
+
+    @property
+    def required(self) -> bool:
+        return self.default is REQUIRED
+
+    @property
+    def interval(self) -> Bounds | None:
+        return Bounds.parse(self.bounds) if self.bounds else None
+
+    def allowed(self, dimension: int | None = None) -> str:
+        """What the key accepts, in words (used in errors and in the reference)."""
+        if self.type == VECTOR:
+            count = "`dimension`" if dimension is None else str(dimension)
+            return f"list of {count} float" + ("" if count == "1" else "s")
+        if self.type in (STRS, FLOATS):
+            extra = ", no duplicates" if self.unique else ""
+            return f"list of {self._element_allowed(plural=True)}{extra}"
+        return self._element_allowed()
+
+    def _element_allowed(self, plural: bool = False) -> str:
+        scalar = SCALAR_TYPES[self.type] + ("s" if plural else "")
+        if self.choices:
+            return ", ".join(repr(c) for c in self.choices)
+        if self.interval is not None:
+            return f"{scalar} {self.interval.describe()}"
+        return scalar
+
+
+@dataclass(frozen=True)
+class Variant:
+    """The extra keys of a table whose tag key (``kind``, ``eos``) has the value `name`."""
+
+    name: str
+    doc: str
+    keys: tuple[Key, ...] = ()
+    dims: tuple[int, ...] = (1, 2, 3)  # domain dimensions the variant may be used in
+    increasing: tuple[tuple[str, str], ...] = ()  # (a, b): a < b (element-wise for lists)
+    measure: Callable[[dict], float] | None = None  # shapes: length / area / volume
+
+
+@dataclass(frozen=True)
+class Table:
+    """A TOML table; `tag` names the key (one of `keys`) that selects a `Variant`."""
+
+    name: str
+    doc: str
+    keys: tuple[Node, ...] = ()
+    required: bool = False
+    tag: str = ""
+    variants: tuple[Variant, ...] = ()
+    exclusive: tuple[tuple[str, str], ...] = ()  # give one of each pair (see load.py)
+    notes: tuple[str, ...] = ()  # further rules, for the reference
+
+    def variant(self, name: str) -> Variant:
+        return next(v for v in self.variants if v.name == name)
+
+    def all_names(self) -> list[str]:
+        names = [node.name for node in self.keys]
+        for variant in self.variants:
+            names += [key.name for key in variant.keys if key.name not in names]
+        return names
+
+    def member(self, name: str) -> Node | None:
+        nodes = list(self.keys) + [k for v in self.variants for k in v.keys]
+        return next((node for node in nodes if node.name == name), None)
+
+
+@dataclass(frozen=True)
+class Map:
+    """A table of named tables, ``[NAME.<item-name>]``."""
+
+    name: str
+    doc: str
+    item: Table
+    required: bool = False
+
+
+@dataclass(frozen=True)
+class Array:
+    """An array of tables; required arrays need at least one entry, others default to []."""
+
+    name: str
+    doc: str
+    item: Table
+    required: bool = False
+
+
+Node = Key | Table | Map | Array
+
+EXPLOSIVE_EOS = ("jwl",)  # bodies of these materials are explosives and need a detonator
+
+# --------------------------------------------------------------------------- domain
+
+DOMAIN = Table(
+    "domain",
+    "Dimension and symmetry of the problem.",
+    keys=(
+        Key("dimension", INT, 1, bounds="[1, 3]", doc="spatial dimension: 1, 2 or 3"),
+        Key(
+            "symmetry",
+            STRS,
+            [],
+            choices=("x", "y", "z"),
+            unique=True,
+            doc="mirror (rigid, reflecting) planes through the origin, normal to these axes; "
+            "in 1D 'x' is a rigid wall at x = 0; other ends are free (vacuum)",
+        ),
+    ),
+    notes=("Each symmetry axis must exist in the dimension ('y' needs dimension >= 2).",),
+)
+
+# --------------------------------------------------------------------------- materials
+
+_POSITIVE, _NONNEGATIVE = "(0, inf)", "[0, inf)"
+
+JWL = Variant(
+    "jwl",
+    "Jones-Wilkins-Lee products EOS with a programmed burn.",
+    keys=(
+        Key("rho0", FLOAT, unit="kg/m^3", bounds=_POSITIVE, doc="unreacted density"),
+        Key("A", FLOAT, unit="Pa", bounds=_NONNEGATIVE, doc="JWL coefficient A"),
+        Key("B", FLOAT, unit="Pa", bounds=_NONNEGATIVE, doc="JWL coefficient B"),
+        Key("R1", FLOAT, bounds=_POSITIVE, doc="JWL exponent R1"),
+        Key("R2", FLOAT, bounds=_POSITIVE, doc="JWL exponent R2"),
+        Key("omega", FLOAT, bounds="[0, 2)", doc="JWL Grueneisen coefficient"),
+        Key("e0", FLOAT, unit="J/kg", bounds=_NONNEGATIVE, doc="specific detonation energy"),
+        Key("D", FLOAT, unit="m/s", bounds=_POSITIVE, doc="detonation velocity (programmed burn)"),
+    ),
+)
+
+IDEAL_GAS = Variant(
+    "ideal_gas",
+    "Ideal gas, p = (gamma - 1) rho u (shock tubes, blast).",
+    keys=(
+        Key("gamma", FLOAT, 1.4, bounds="(1, inf)", doc="ratio of specific heats"),
+        Key("rho0", FLOAT, 1.0, "kg/m^3", "default initial density of bodies", _POSITIVE),
+        Key("p0", FLOAT, 0.0, "Pa", "default initial pressure of bodies", _NONNEGATIVE),
+    ),
+)
+
+EOS_KINDS = (JWL, IDEAL_GAS)
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "TNT": {  # Qiang, Wang, Gao (2009)
+        "eos": "jwl",
+        "rho0": 1630.0,
+        "A": 371.2e9,
+        "B": 3.231e9,
+        "R1": 4.15,
+        "R2": 0.95,
+        "omega": 0.3,
+        "e0": 4.29e6,
+        "D": 6930.0,
+    },
+}
+
+MATERIAL = Table(
+    "material",
+    "A material; NAME is any identifier (letters, digits, '_', '-'; not starting with a digit).",
+    keys=(
+        Key(
+            "eos",
+            STR,
+            REQUIRED,
+            choices=tuple(v.name for v in EOS_KINDS),
+            doc="equation of state; selects the keys below (required unless preset gives it)",
+        ),
+        Key(
+            "preset",
+            STR,
+            OMIT,
+            choices=tuple(PRESETS),
+            doc="fill eos and constants from a named preset; keys given here override it",
+        ),
+    ),
+    tag="eos",
+    variants=EOS_KINDS,
+)
+
+MATERIALS = Map("materials", "Materials by name.", MATERIAL, required=True)
+
+# --------------------------------------------------------------------------- shapes
+
+
+def _segment_length(shape: dict) -> float:
+    return shape["x1"] - shape["x0"]
+
+
+SHAPE_KINDS = (
+    Variant(
+        "segment",
+        "The interval x0 <= x <= x1 (1D only).",
+        keys=(
+            Key("x0", FLOAT, unit="m", doc="left end"),
+            Key("x1", FLOAT, unit="m", doc="right end, > x0"),
+        ),
+        dims=(1,),
+        increasing=(("x0", "x1"),),
+        measure=_segment_length,
+    ),
+)
+
+SHAPE = Table(
+    "shape",
+    "A shape (for `shape` and each entry of `subtract`).",
+    keys=(Key("kind", STR, choices=tuple(v.name for v in SHAPE_KINDS), doc="shape kind"),),
+    required=True,
+    tag="kind",
+    variants=SHAPE_KINDS,
+    notes=("A kind may be used only in the dimensions it is defined for.",),
+)
+
+# --------------------------------------------------------------------------- bodies
+
+BODY = Table(
+    "body",
+    "A body: a material filling a shape, with its initial state.",
+    keys=(
+        Key("material", STR, doc="name of a [materials.NAME] table"),
+        SHAPE,
+        Array("subtract", "shapes removed from this body (e.g. a conical cavity)", SHAPE),
+        Key(
+            "particles",
+            INT,
+            Derived("round(size / spacing^dimension) when spacing is given"),
+            bounds="[1, inf)",
+            doc="number of particles",
+        ),
+        Key(
+            "spacing",
+            FLOAT,
+            Derived("(size / particles)^(1/dimension) when particles is given"),
+            "m",
+            "particle spacing",
+            _POSITIVE,
+        ),
+        Key("rho", FLOAT, Derived("material rho0"), "kg/m^3", "initial density", _POSITIVE),
+        Key(
+            "p",
+            FLOAT,
+            Derived("jwl: 0 (not settable); ideal gas: material p0, or (gamma - 1) rho u"),
+            "Pa",
+            "initial pressure",
+            _NONNEGATIVE,
+        ),
+        Key(
+            "u",
+            FLOAT,
+            Derived("jwl: material e0; ideal gas: p / ((gamma - 1) rho)"),
+            "J/kg",
+            "initial specific internal energy",
+            _NONNEGATIVE,
+        ),
+        Key("v", VECTOR, Derived("zeros"), "m/s", "initial velocity"),
+    ),
+    exclusive=(("particles", "spacing"),),
+    notes=(
+        "Give exactly one of particles and spacing; the resolved case holds both. Both are "
+        "accepted only when they agree (particles = round(size / spacing^dimension)), so a "
+        "resolved case loads again. size is the shape's length, area or volume (subtract is "
+        "not taken off); the geometry module decides the final particle set.",
+        "Explosive (jwl) bodies: p must be omitted (or 0); pressure follows from the EOS and "
+        "the burn.",
+        "Ideal-gas bodies: give p or u, not both (both are accepted only when they agree, "
+        "p = (gamma - 1) rho u).",
+    ),
+)
+
+BODIES = Array("bodies", "The bodies of the problem; at least one.", BODY, required=True)
+
+# --------------------------------------------------------------------------- detonators
+
+DETONATOR = Table(
+    "detonator",
+    "A detonator lighting the explosive at a point or on a plane.",
+    keys=(
+        Key("kind", STR, choices=("point", "plane"), doc="point or plane detonator"),
+        Key("position", VECTOR, unit="m", doc="detonation point (plane: a point on the plane)"),
+        Key("time", FLOAT, 0.0, "s", "lighting time", _NONNEGATIVE),
+    ),
+    tag="kind",
+    variants=(
+        Variant("point", "Lights the explosive at one point; the burn front is spherical."),
+        Variant(
+            "plane",
+            "Lights the explosive on a plane; the burn front is planar.",
+            keys=(
+                Key(
+                    "normal",
+                    VECTOR,
+                    Derived("[1, 0, 0] cut to the dimension"),
+                    doc="plane normal, non-zero; normalised in the resolved case",
+                ),
+            ),
+        ),
+    ),
+)
+
+DETONATORS = Array(
+    "detonators",
+    "Detonators; required when a body is explosive, not allowed otherwise.",
+    DETONATOR,
+)
+
+# --------------------------------------------------------------------------- burn, solver
+
+BURN = Table(
+    "burn",
+    "The burn model.",
+    keys=(
+        Key("model", STR, "programmed", choices=("programmed",), doc="burn model"),
+        Key(
+            "ramp",
+            FLOAT,
+            1.5,
+            "spacings",
+            "burn-fraction ramp width in particle spacings; 0 = sharp switch",
+            _NONNEGATIVE,
+        ),
+        Key(
+            "volumetric",
+            BOOL,
+            True,
+            doc="also light compressed explosive: lam = max(programmed, (1 - V)/(1 - V_CJ)) "
+            "(Wilkins' beta burn, LS-DYNA's default); false = the pure programmed burn",
+        ),
+    ),
+)
+
+VISCOSITY = Table(
+    "viscosity",
+    "Artificial viscosity (Monaghan).",
+    keys=(
+        Key("alpha", FLOAT, 1.0, bounds=_NONNEGATIVE, doc="linear coefficient"),
+        Key("beta", FLOAT, 2.0, bounds=_NONNEGATIVE, doc="quadratic coefficient"),
+    ),
+)
+
+HEAT = Table(
+    "heat",
+    "Artificial heat conduction; g1 = g2 = 0 switches it off.",
+    keys=(
+        Key("g1", FLOAT, 0.1, bounds=_NONNEGATIVE, doc="linear coefficient"),
+        Key("g2", FLOAT, 1.0, bounds=_NONNEGATIVE, doc="quadratic coefficient"),
+    ),
+)
+
+FVSPH = Table(
+    "fvsph",
+    "Fully variable smoothing length (method = 'fvsph').",
+    keys=(
+        Key(
+            "form",
+            STR,
+            "consistent",
+            choices=("consistent", "literal"),
+            doc="'literal' = the seed paper's eqs. 11-15 as printed",
+        ),
+        Key(
+            "tolerance",
+            FLOAT,
+            1e-8,
+            bounds="(0, 1e-2]",
+            doc="relative tolerance of the coupled rho/h iteration",
+        ),
+        Key(
+            "max_iterations",
+            INT,
+            100,
+            bounds="[1, 1000]",
+            doc="iteration cap of the rho/h iteration",
+        ),
+    ),
+)
+
+SOLVER = Table(
+    "solver",
+    "Method and numerical parameters.",
+    keys=(
+        Key("method", STR, "fvsph", choices=("standard", "fvsph"), doc="SPH formulation"),
+        Key("kernel", STR, "cubic_spline", choices=("cubic_spline",), doc="SPH kernel"),
+        Key("h_factor", FLOAT, 1.5, bounds="[0.5, 5]", doc="h0 = h_factor * spacing"),
+        Key("cfl", FLOAT, 0.3, bounds="(0, 2]", doc="Courant number of the time step"),
+        Key("t_end", FLOAT, unit="s", bounds=_POSITIVE, doc="end time"),
+        Key("max_steps", INT, 10_000_000, bounds="[1, inf)", doc="safety cap on time steps"),
+        VISCOSITY,
+        HEAT,
+        FVSPH,
+    ),
+)
+
+OUTPUT = Table(
+    "output",
+    "Snapshots.",
+    keys=(
+        Key(
+            "every",
+            FLOAT,
+            Derived("solver.t_end / 10 unless times is given"),
+            "s",
+            "interval between snapshots",
+            _POSITIVE,
+        ),
+        Key(
+            "times",
+            FLOATS,
+            [],
+            "s",
+            "snapshot times, strictly increasing, each <= solver.t_end",
+            _NONNEGATIVE,
+        ),
+        Key(
+            "formats",
+            STRS,
+            ["hdf5"],
+            choices=("hdf5", "xdmf", "vtu"),
+            unique=True,
+            doc="HDF5 snapshots are always written; xdmf / vtu add ParaView files",
+        ),
+    ),
+    exclusive=(("every", "times"),),
+    notes=(
+        "Give every or times, not both (times = [] counts as not given). The resolved case "
+        "has every and times = [], or times and no every.",
+    ),
+)
+
+ROOT = Table(
+    "",
+    "Top-level keys.",
+    keys=(
+        Key("title", STR, "untitled", doc="free text"),
+        DOMAIN,
+        MATERIALS,
+        BODIES,
+        DETONATORS,
+        BURN,
+        SOLVER,
+        OUTPUT,
+    ),
+    required=True,
+)
+
+
+def node_at(parts: list[str]) -> Node | None:
+    """The schema node at a key path (list indices and material names are skipped over)."""
+    node: Node | None = ROOT
+    for part in parts:
+        if isinstance(node, Table):
+            node = node.member(part)
+        elif isinstance(node, (Map, Array)):
+            node = node.item
+        else:
+            return None
+    return node
+
+
+# --------------------------------------------------------------------------- reference
+
+
+def _toml(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml(v) for v in value) + "]"
+    return repr(value)
+
+
+def _default_text(node: Node) -> str:
+    if node.required:
+        return "**required**"
+    if not isinstance(node, Key):
+        return "`[]`" if isinstance(node, Array) else "(defaults)"
+    if node.default is OMIT:
+        return "not set"
+    if isinstance(node.default, Derived):
+        return f"*{node.default.text}*"
+    return f"`{_toml(node.default)}`"
+
+
+def _row(node: Node, sections: dict[int, str]) -> str:
+    if isinstance(node, Key):
+        kind, unit, allowed, doc = node.type, node.unit, node.allowed(), node.doc
+    else:
+        item = node.item if isinstance(node, (Map, Array)) else node
+        kind = {Table: "table", Map: "tables", Array: "array of tables"}[type(node)]
+        unit, allowed = "", f"see `{sections[id(item)]}`"
+        doc = node.doc
+    cells = (f"`{node.name}`", kind, _default_text(node), unit or "-", allowed, doc)
+    return "| " + " | ".join(c.replace("|", "/") for c in cells) + " |"
+
+
+def _heading(path: str, node: Node) -> str:
+    if isinstance(node, Map):
+        return f"[{path}.NAME]"
+    if isinstance(node, Array) and "." not in path:
+        return f"[[{path}]]"
+    return f"[{path}]" if path else "top level"
+
+
+def _walk(node: Node, path: str = "") -> Iterator[tuple[str, Table]]:
+    """(heading, table) for every table of the schema, parents first."""
+    table = node.item if isinstance(node, (Map, Array)) else node
+    if not isinstance(table, Table):
+        return
+    yield _heading(path, node), table
+    members = list(table.keys) + [k for v in table.variants for k in v.keys]
+    for child in members:
+        yield from _walk(child, f"{path}.{child.name}" if path else child.name)
+
+
+def _keys_table(keys: tuple[Node, ...], sections: dict[int, str]) -> list[str]:
+    head = ["| key | type | default | unit | allowed | meaning |", "|---|---|---|---|---|---|"]
+    return head + [_row(k, sections) for k in keys]
+
+
+def _section(heading: str, table: Table, sections: dict[int, str]) -> list[str]:
+    lines = [f"## `{heading}`" if heading != "top level" else "## Top level", "", table.doc, ""]
+    if table.keys:
+        lines += _keys_table(table.keys, sections) + [""]
+    for variant in table.variants:
+        lines += [f'### {table.tag} = "{variant.name}"', "", variant.doc]
+        if variant.dims != (1, 2, 3):
+            lines += ["", f"Dimensions: {', '.join(str(d) for d in variant.dims)}."]
+        lines.append("")
+        if variant.keys:
+            lines += _keys_table(variant.keys, sections) + [""]
+    lines += [f"- {note}" for note in table.notes] + ([""] if table.notes else [])
+    return lines
+
+
+_INTRO = """\
+# Case file reference
+
+Generated from `fvsph_cli/case/schema.py` by
+`python -m fvsph_cli.case.schema > docs/case-reference.md`; do not edit by hand.
+
+A case is a TOML file in SI units. Every table may be omitted (its defaults apply) except
+`[materials.NAME]`, `[[bodies]]` and `solver.t_end`. Rules for every key:
+
+- unknown keys are errors (the message names the full key path and suggests a close name);
+- integers are accepted where a float is expected; floats are not accepted for integers;
+  true/false is not a number; nan and inf are rejected everywhere;
+- `fvsph run CASE --set key.path=value` changes one key before validation: the value is read
+  as a TOML value, or else taken as a bare string; integer parts index lists
+  (`bodies.0.spacing`). Setting one key of an exclusive pair (particles / spacing,
+  every / times) removes the other.
+
+The resolved case (written to `OUTDIR/case.toml`) has every default filled in and loads again
+to the same values.
+"""
+
+
+def _presets() -> list[str]:
+    lines = ["## Material presets", ""]
+    for name, values in PRESETS.items():
+        body = ", ".join(f"{k} = {_toml(v)}" for k, v in values.items())
+        lines += [f'- `preset = "{name}"`: {body}']
+    return lines + [""]
+
+
+def reference_markdown() -> str:
+    """The Markdown reference of the whole schema."""
+    found = list(_walk(ROOT))
+    sections: dict[int, str] = {}
+    for heading, table in found:
+        sections.setdefault(id(table), heading)
+    lines = _INTRO.splitlines() + [""]
+    for heading, table in found:
+        if sections[id(table)] == heading:
+            lines += _section(heading, table, sections)
+    lines += _presets()
+    return "\n".join(lines).rstrip() + "\n"
+
+
+if __name__ == "__main__":
+    sys.stdout.write(reference_markdown())

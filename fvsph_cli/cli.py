@@ -1,0 +1,153 @@
+"""The `fvsph` command line (click commands only; no physics here)."""
+
+import json
+import shutil
+import sys
+from pathlib import Path
+
+import click
+
+from fvsph_cli import __version__
+from fvsph_cli.case import CaseError, dump_case, load_case
+
+EXIT_FAILED = 1
+EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130
+
+
+def _fail_input(message: str) -> None:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(EXIT_BAD_INPUT)
+
+
+def _load(case_file: str, overrides: tuple[str, ...]) -> dict:
+    try:
+        return load_case(case_file, list(overrides))
+    except CaseError as exc:
+        _fail_input(str(exc))
+    except OSError as exc:
+        _fail_input(f"{case_file}: cannot read: {exc.strerror}")
+
+
+def _set_threads(threads: int | None) -> None:
+    if threads is None:
+        return
+    import numba
+
+    limit = numba.config.NUMBA_NUM_THREADS
+    if not 1 <= threads <= limit:
+        _fail_input(f"--threads: must be in [1, {limit}]; got {threads}")
+    numba.set_num_threads(threads)
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="fvsph")
+def main() -> None:
+    """fvsph: SPH simulation of high-explosive detonation (standard SPH and FVSPH)."""
+
+
+@main.command()
+@click.argument("case_file", type=click.Path(dir_okay=False))
+@click.option("-o", "--outdir", type=click.Path(file_okay=False), help="Default: runs/<stem>/.")
+@click.option("--set", "overrides", multiple=True, metavar="KEY.PATH=VALUE",
+              help="Override a case key with a TOML value (repeatable).")
+@click.option("--threads", type=int, help="Numba threads (default: all cores).")
+@click.option("--max-steps", type=click.IntRange(min=1), help="Stop after this many steps.")
+@click.option("-q", "--quiet", is_flag=True, help="Log to OUTDIR/log.txt only.")
+@click.option("-v", "--verbose", is_flag=True, help="More detail on the terminal.")
+def run(case_file, outdir, overrides, threads, max_steps, quiet, verbose) -> None:
+    """Run CASE_FILE to its end time and write snapshots, summary and log to OUTDIR."""
+    case = _load(case_file, overrides)
+    _set_threads(threads)
+    outdir = Path(outdir or Path("runs") / Path(case_file).stem)
+    if (outdir / "snapshots").is_dir():
+        shutil.rmtree(outdir / "snapshots")  # a new run replaces the old one's snapshots
+    from fvsph_cli.simulate import run_case
+
+    summary = run_case(
+        case, dump_case(case), outdir, max_steps=max_steps, verbosity=-1 if quiet else int(verbose)
+    )
+    status = summary["status"]
+    if status == "failed":
+        click.echo(f"run failed: {summary['reason']} (see {outdir}/summary.json)", err=True)
+        sys.exit(EXIT_FAILED)
+    if status == "interrupted":
+        sys.exit(EXIT_INTERRUPTED)
+
+
+@main.command()
+@click.argument("case_file", type=click.Path(dir_okay=False))
+@click.option("--set", "overrides", multiple=True, metavar="KEY.PATH=VALUE")
+def check(case_file, overrides) -> None:
+    """Validate CASE_FILE and print particle count, dimension and estimated cost; run nothing."""
+    case = _load(case_file, overrides)
+    from fvsph_cli.simulate import estimate
+
+    est = estimate(case)
+    click.echo(f"{case_file}: ok")
+    for key, value in est.items():
+        click.echo(f"  {key}: {value}")
+
+
+@main.command()
+@click.argument("outdir", type=click.Path(file_okay=False, exists=True))
+def info(outdir) -> None:
+    """Summarise a finished (or failed) run."""
+    path = Path(outdir) / "summary.json"
+    if not path.exists():
+        _fail_input(f"{outdir}: no summary.json (not an fvsph output directory?)")
+    s = json.loads(path.read_text())
+    click.echo(
+        f"{outdir}: {s['status']} ({s['reason']}); {s['method']}, {s['dimension']}D, "
+        f"{s['n_particles']} particles, {s['steps']} steps, t = {s['t_final']:.4g} s, "
+        f"wall {s['wall_s']:.2f} s"
+    )
+    click.echo(
+        f"  energy error {s['energy']['relative_error']:.2e}, "
+        f"mass error {s['mass']['relative_error']:.1e}, "
+        f"mean neighbours {s['mean_neighbours']:.1f}"
+    )
+    for snap in s["snapshots"]:
+        click.echo(
+            f"  t = {snap['time']:.4g} s: p_max {snap['max_pressure']:.4g} Pa, "
+            f"rho_max {snap['max_density']:.4g} kg/m3, |v|_max {snap['max_speed']:.4g} m/s"
+        )
+
+
+@main.command()
+@click.argument("outdirs", nargs=-1, required=True, type=click.Path(file_okay=False, exists=True))
+@click.option("-o", "--output", type=click.Path(dir_okay=False),
+              help="PNG path (one run only); default OUTDIR/fig2.png or OUTDIR/profiles.png.")
+def plot(outdirs, output) -> None:
+    """Draw the profiles of each run (the seed's Fig. 2 for a 1D slab) to PNG."""
+    from fvsph_cli.analysis.plot import plot_run
+
+    if output and len(outdirs) > 1:
+        _fail_input("--output: only with a single OUTDIR")
+    for outdir in outdirs:
+        try:
+            png = plot_run(Path(outdir), Path(output) if output else None)
+        except (FileNotFoundError, ValueError) as exc:
+            _fail_input(str(exc))
+        click.echo(str(png))
+
+
+@main.command()
+@click.argument("outdirs", nargs=-1, required=True, type=click.Path(file_okay=False, exists=True))
+@click.option("--json", "as_json", is_flag=True, help="Print the metrics as JSON.")
+def compare(outdirs, as_json) -> None:
+    """Tables of runs against theory: CJ values (JWL and k = 3) and L1 errors of the profiles."""
+    from fvsph_cli.analysis.compare import compare_text, run_metrics
+
+    try:
+        rows = [run_metrics(Path(d)) for d in outdirs]
+    except (FileNotFoundError, ValueError) as exc:
+        _fail_input(str(exc))
+    if as_json:
+        click.echo(json.dumps(rows, indent=2))
+    else:
+        click.echo(compare_text(rows))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,78 @@
+"""The output directory: resolved case, snapshots, summary.json, log.txt."""
+
+import json
+import logging
+import os
+from pathlib import Path
+
+import numpy as np
+
+from fvsph_cli.io.snapshot import write_snapshot
+from fvsph_cli.solver.state import State
+
+
+def write_json_atomic(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
+    os.replace(tmp, path)
+
+
+def _json_default(obj):
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.floating):
+        return float(obj)
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    raise TypeError(f"not JSON serialisable: {type(obj)}")
+
+
+class OutputDir:
+    """Owns OUTDIR: creates it, writes the snapshots and keeps the per-snapshot maxima."""
+
+    def __init__(self, outdir: Path, case_text: str):
+        self.root = Path(outdir)
+        (self.root / "snapshots").mkdir(parents=True, exist_ok=True)
+        (self.root / "case.toml").write_text(case_text)
+        self.maxima: list[dict] = []
+        self.count = 0
+
+    def snapshot(self, state: State) -> None:
+        path = self.root / "snapshots" / f"snap_{self.count:06d}.h5"
+        write_snapshot(path, state)
+        self.count += 1
+        speed = np.sqrt((state.v**2).sum(axis=1))
+        self.maxima.append(
+            {
+                "time": state.t,
+                "step": state.step,
+                "file": str(path.relative_to(self.root)),
+                "max_pressure": float(state.p.max()),
+                "max_density": float(state.rho.max()),
+                "max_speed": float(speed.max()),
+            }
+        )
+
+    def write_summary(self, summary: dict) -> None:
+        summary = dict(summary, snapshots=self.maxima)
+        write_json_atomic(self.root / "summary.json", summary)
+
+
+def attach_log(outdir: Path, verbosity: int) -> logging.Handler:
+    """Log to OUTDIR/log.txt always, and to stderr unless quiet (verbosity < 0)."""
+    logger = logging.getLogger("fvsph")
+    logger.setLevel(logging.DEBUG)
+    for h in list(logger.handlers):
+        logger.removeHandler(h)
+        h.close()
+    fh = logging.FileHandler(Path(outdir) / "log.txt", mode="a")
+    fh.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    fh.setLevel(logging.DEBUG)
+    logger.addHandler(fh)
+    if verbosity >= 0:
+        sh = logging.StreamHandler()
+        sh.setFormatter(logging.Formatter("%(message)s"))
+        sh.setLevel(logging.DEBUG if verbosity > 0 else logging.INFO)
+        logger.addHandler(sh)
+    logger.propagate = False
+    return fh

@@ -1,0 +1,63 @@
+"""SPH kernels: cubic spline W(r, h), its radial derivative and its h-derivative (DESIGN §4.2).
+
+W(r, h) = sigma_d h^-d f(q), q = r/h, support 2h, with
+f = 1 - 1.5 q^2 + 0.75 q^3 (q < 1), 0.25 (2 - q)^3 (1 <= q < 2), 0 beyond;
+sigma_d = 2/3, 10/(7 pi), 1/pi in 1, 2, 3 D.
+"""
+
+import math
+
+from numba import njit
+
+SUPPORT = 2.0  # kernel support radius in units of h
+
+
+@njit(cache=True)
+def sigma(dim: int) -> float:
+    """Normalisation constant of the cubic spline in `dim` dimensions."""
+    if dim == 1:
+        return 2.0 / 3.0
+    if dim == 2:
+        return 10.0 / (7.0 * math.pi)
+    return 1.0 / math.pi
+
+
+@njit(cache=True)
+def shape_f(q: float) -> float:
+    """Dimensionless kernel shape f(q)."""
+    if q < 1.0:
+        return 1.0 - 1.5 * q * q + 0.75 * q * q * q
+    if q < 2.0:
+        t = 2.0 - q
+        return 0.25 * t * t * t
+    return 0.0
+
+
+@njit(cache=True)
+def shape_df(q: float) -> float:
+    """f'(q)."""
+    if q < 1.0:
+        return -3.0 * q + 2.25 * q * q
+    if q < 2.0:
+        t = 2.0 - q
+        return -0.75 * t * t
+    return 0.0
+
+
+@njit(cache=True)
+def kernel_w(r: float, h: float, dim: int) -> float:
+    """W(r, h)."""
+    return sigma(dim) * shape_f(r / h) / h**dim
+
+
+@njit(cache=True)
+def kernel_dwdr(r: float, h: float, dim: int) -> float:
+    """dW/dr; the gradient is grad_i W_ij = (r_ij / r) dW/dr."""
+    return sigma(dim) * shape_df(r / h) / h ** (dim + 1)
+
+
+@njit(cache=True)
+def kernel_dwdh(r: float, h: float, dim: int) -> float:
+    """dW/dh = -sigma_d h^-(d+1) [d f(q) + q f'(q)]; non-zero at r = 0 (the self term)."""
+    q = r / h
+    return -sigma(dim) * (dim * shape_f(q) + q * shape_df(q)) / h ** (dim + 1)
