@@ -40,6 +40,15 @@ def _set_threads(threads: int | None) -> None:
     numba.set_num_threads(threads)
 
 
+def _clear_previous(outdir: Path) -> None:
+    """A new run replaces the snapshots and ParaView files of an earlier run in OUTDIR."""
+    for sub in ("snapshots", "vtu"):
+        if (outdir / sub).is_dir():
+            shutil.rmtree(outdir / sub)
+    for name in ("particles.xdmf", "particles.pvd"):
+        (outdir / name).unlink(missing_ok=True)
+
+
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="fvsph")
 def main() -> None:
@@ -49,8 +58,13 @@ def main() -> None:
 @main.command()
 @click.argument("case_file", type=click.Path(dir_okay=False))
 @click.option("-o", "--outdir", type=click.Path(file_okay=False), help="Default: runs/<stem>/.")
-@click.option("--set", "overrides", multiple=True, metavar="KEY.PATH=VALUE",
-              help="Override a case key with a TOML value (repeatable).")
+@click.option(
+    "--set",
+    "overrides",
+    multiple=True,
+    metavar="KEY.PATH=VALUE",
+    help="Override a case key with a TOML value (repeatable).",
+)
 @click.option("--threads", type=int, help="Numba threads (default: all cores).")
 @click.option("--max-steps", type=click.IntRange(min=1), help="Stop after this many steps.")
 @click.option("-q", "--quiet", is_flag=True, help="Log to OUTDIR/log.txt only.")
@@ -60,8 +74,7 @@ def run(case_file, outdir, overrides, threads, max_steps, quiet, verbose) -> Non
     case = _load(case_file, overrides)
     _set_threads(threads)
     outdir = Path(outdir or Path("runs") / Path(case_file).stem)
-    if (outdir / "snapshots").is_dir():
-        shutil.rmtree(outdir / "snapshots")  # a new run replaces the old one's snapshots
+    _clear_previous(outdir)
     from fvsph_cli.simulate import run_case
 
     summary = run_case(
@@ -116,8 +129,12 @@ def info(outdir) -> None:
 
 @main.command()
 @click.argument("outdirs", nargs=-1, required=True, type=click.Path(file_okay=False, exists=True))
-@click.option("-o", "--output", type=click.Path(dir_okay=False),
-              help="PNG path (one run only); default OUTDIR/fig2.png or OUTDIR/profiles.png.")
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    help="PNG path (one run only); default OUTDIR/fig2.png or OUTDIR/profiles.png.",
+)
 def plot(outdirs, output) -> None:
     """Draw the profiles of each run (the seed's Fig. 2 for a 1D slab) to PNG."""
     from fvsph_cli.analysis.plot import plot_run

@@ -59,27 +59,31 @@ def _bin(x, n_all, dim, lo, ncell, cell_size):
 
 
 @njit(cache=True)
-def _scan(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, write_at):
-    """Count (out is None-like: write_at < 0) or store the neighbours of i; returns the count."""
-    ci = np.zeros(3, dtype=np.int64)
-    for a in range(dim):
-        ci[a] = _cell_coord(x, i, a, lo, cell_size, ncell)
-    reach = np.zeros(3, dtype=np.int64)
-    for a in range(dim):
-        reach[a] = 1
+def _cell_range(x, i, a, dim, lo, cell_size, ncell, span):
+    """First and last cell along axis a within `span` cells of particle i."""
+    if a >= dim:
+        return 0, 0
+    c = _cell_coord(x, i, a, lo, cell_size, ncell)
+    reach = min(int(math.ceil(span)), ncell[a])
+    return max(c - reach, 0), min(c + reach, ncell[a] - 1)
+
+
+@njit(cache=True)
+def _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, write_at):
+    """Count, or store from out[write_at], the j != i with r_ij < 2 h_i (i's own support).
+
+    The cells scanned reach 2 h_i, however large h_i is against the cell size.
+    """
+    # cell ranges per axis (unused axes have one cell); scalars, no allocation per particle
+    span = SUPPORT * h[i] / cell_size
+    z0, z1 = _cell_range(x, i, 2, dim, lo, cell_size, ncell, span)
+    y0, y1 = _cell_range(x, i, 1, dim, lo, cell_size, ncell, span)
+    x0, x1 = _cell_range(x, i, 0, dim, lo, cell_size, ncell, span)
+    rad2 = (SUPPORT * h[i]) ** 2
     count = 0
-    for dz in range(-reach[2], reach[2] + 1):
-        cz = ci[2] + dz
-        if cz < 0 or cz >= ncell[2]:
-            continue
-        for dy in range(-reach[1], reach[1] + 1):
-            cy = ci[1] + dy
-            if cy < 0 or cy >= ncell[1]:
-                continue
-            for dx in range(-reach[0], reach[0] + 1):
-                cx = ci[0] + dx
-                if cx < 0 or cx >= ncell[0]:
-                    continue
+    for cz in range(z0, z1 + 1):
+        for cy in range(y0, y1 + 1):
+            for cx in range(x0, x1 + 1):
                 c = (cz * ncell[1] + cy) * ncell[0] + cx
                 for k in range(cell_start[c], cell_start[c + 1]):
                     j = order[k]
@@ -89,29 +93,64 @@ def _scan(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, write_at):
                     for a in range(dim):
                         d = x[i, a] - x[j, a]
                         r2 += d * d
-                    rad = SUPPORT * max(h[i], h[j])
-                    if r2 < rad * rad:
+                    if r2 < rad2:
                         if write_at >= 0:
                             out[write_at + count] = j
                         count += 1
     return count
 
 
+@njit(cache=True)
+def _dist2(x, i, j, dim):
+    r2 = 0.0
+    for a in range(dim):
+        d = x[i, a] - x[j, a]
+        r2 += d * d
+    return r2
+
+
 @njit(cache=True, parallel=True)
 def find_neighbors(x, h, n_real, n_all, dim):
-    """CSR neighbour lists (start, idx) of the n_real real particles among n_all particles."""
-    h_max = h[:n_all].max()
-    lo, ncell, cell_size = _grid(x, n_all, dim, SUPPORT * h_max)
+    """CSR neighbour lists (start, idx) of the n_real real particles among n_all particles.
+
+    Each particle gathers the particles inside its own support 2 h_i on a grid of cells sized
+    by the median h (so that a few large-h particles do not make every search visit far too
+    many candidates); the pair set within 2 max(h_i, h_j) is then the union of i's gather and
+    of the j whose gather holds i, added in a serial pass so the lists are deterministic.
+    """
+    cell_size = SUPPORT * np.median(h[:n_all])
+    lo, ncell, cell_size = _grid(x, n_all, dim, cell_size)
     cell_start, order = _bin(x, n_all, dim, lo, ncell, cell_size)
-    counts = np.zeros(n_real, dtype=np.int64)
     dummy = np.empty(0, dtype=np.int64)
-    for i in prange(n_real):
-        counts[i] = _scan(i, x, h, dim, lo, ncell, cell_size, cell_start, order, dummy, -1)
+    g_count = np.zeros(n_all, dtype=np.int64)
+    for i in prange(n_all):
+        g_count[i] = _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, dummy, -1)
+    g_start = np.zeros(n_all + 1, dtype=np.int64)
+    g_start[1:] = np.cumsum(g_count)
+    g_idx = np.empty(g_start[n_all], dtype=np.int64)
+    for i in prange(n_all):
+        _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, g_idx, g_start[i])
+    # pairs that only j's support covers: i is in j's gather but j is not in i's
+    extra = np.zeros(n_real, dtype=np.int64)
+    for j in range(n_all):
+        for k in range(g_start[j], g_start[j + 1]):
+            i = g_idx[k]
+            if i < n_real and _dist2(x, i, j, dim) >= (SUPPORT * h[i]) ** 2:
+                extra[i] += 1
     start = np.zeros(n_real + 1, dtype=np.int64)
-    start[1:] = np.cumsum(counts)
+    start[1:] = np.cumsum(g_count[:n_real] + extra)
     idx = np.empty(start[n_real], dtype=np.int64)
+    fill = np.empty(n_real, dtype=np.int64)
     for i in prange(n_real):
-        _scan(i, x, h, dim, lo, ncell, cell_size, cell_start, order, idx, start[i])
+        n_own = g_count[i]
+        idx[start[i] : start[i] + n_own] = g_idx[g_start[i] : g_start[i] + n_own]
+        fill[i] = start[i] + n_own
+    for j in range(n_all):
+        for k in range(g_start[j], g_start[j + 1]):
+            i = g_idx[k]
+            if i < n_real and _dist2(x, i, j, dim) >= (SUPPORT * h[i]) ** 2:
+                idx[fill[i]] = j
+                fill[i] += 1
     return start, idx
 
 

@@ -46,14 +46,19 @@ def run_case(
     case: dict, case_text: str, outdir: Path, max_steps: int | None = None, verbosity: int = 0
 ) -> dict:
     """Build the particles, run to t_end (or max_steps) and write OUTDIR. Returns the summary."""
-    out = OutputDir(outdir, case_text)
+    out = OutputDir(outdir, case_text, case["output"]["formats"])
     handler = attach_log(outdir, verbosity)
     wall0 = time.perf_counter()
     state = build_state(case)
     solver = case["solver"]
     log.info(
         "fvsph %s: %s | method %s | %dD | %d particles | t_end %.4g s",
-        __version__, case.get("title", ""), solver["method"], state.dim, state.n, solver["t_end"],
+        __version__,
+        case.get("title", ""),
+        solver["method"],
+        state.dim,
+        state.n,
+        solver["t_end"],
     )
     initial = energy_mass(state)
     run = Run(case, state, out.snapshot, max_steps=max_steps)
@@ -91,10 +96,15 @@ def run_case(
         "cpu_count": os.cpu_count(),
     }
     summary.update(balance(initial, energy_mass(state)))
-    out.write_summary(summary)
+    summary = out.write_summary(summary)
     log.info(
         "%s: %s after %d steps, t = %.4g s, wall %.2f s, energy error %.2e",
-        status, run.reason, state.step, state.t, wall, summary["energy"]["relative_error"],
+        status,
+        run.reason,
+        state.step,
+        state.t,
+        wall,
+        summary["energy"]["relative_error"],
     )
     logging.getLogger("fvsph").removeHandler(handler)
     handler.close()
@@ -107,4 +117,27 @@ def _threads() -> int:
     return int(numba.get_num_threads())
 
 
-__all__ = ["run_case", "np"]
+def estimate(case: dict) -> dict:
+    """Particle count, dimension and a cost estimate from one rate evaluation at t = 0."""
+    from fvsph_cli.solver.run import Evaluator, Stats, next_dt
+
+    state = build_state(case)
+    evaluator = Evaluator(case, Stats())
+    info = evaluator(state)
+    dt, _ = next_dt(state, case)
+    steps = int(np.ceil(case["solver"]["t_end"] / dt))
+    per_body = {}
+    for k, body in enumerate(case["bodies"]):
+        per_body[f"body {k} ({body['material']})"] = int(body["particles"])
+    return {
+        "title": case.get("title", ""),
+        "dimension": state.dim,
+        "symmetry": ", ".join(case["domain"]["symmetry"]) or "none",
+        "method": case["solver"]["method"],
+        "particles": state.n,
+        **per_body,
+        "mean neighbours at t = 0": round(info["mean_neighbours"], 1),
+        "initial dt (s)": f"{dt:.3g}",
+        "estimated steps (at the initial dt; detonation shortens it)": steps,
+        "estimated memory (MB)": round(state.n * 600 / 1e6 + 50, 1),
+    }

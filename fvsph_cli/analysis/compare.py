@@ -3,6 +3,8 @@
 import json
 from pathlib import Path
 
+import numpy as np
+
 from fvsph_cli.analysis.runs import load_run
 from fvsph_cli.analysis.shocktube import tube_errors, tube_setup
 from fvsph_cli.analysis.slab import slab_metrics, slab_setup
@@ -13,6 +15,15 @@ def method_label(case: dict) -> str:
     if solver["method"] == "fvsph" and solver["fvsph"]["form"] != "consistent":
         return f"fvsph-{solver['fvsph']['form']}"
     return solver["method"]
+
+
+def front_speed(per_time: list[dict]) -> float:
+    """Least-squares slope of the measured front position over the output times (m/s)."""
+    t = np.array([m["time"] for m in per_time])
+    x = np.array([m["front"] for m in per_time])
+    if t.shape[0] < 2:
+        return float("nan")
+    return float(np.polyfit(t, x, 1)[0])
 
 
 def run_metrics(outdir: Path) -> dict:
@@ -35,6 +46,7 @@ def run_metrics(outdir: Path) -> dict:
         final = per_time[-1]
         base.update(kind="slab", final=final, times=per_time)
         base["front_error_spacings_max"] = max(abs(m["front_error_spacings"]) for m in per_time)
+        base["front_speed"] = front_speed(per_time)
         base["cj_jwl"] = {"p": setup.cj_jwl.p, "rho": setup.cj_jwl.rho, "u": setup.cj_jwl.u}
         base["cj_k3"] = {"p": setup.cj_k3.p, "rho": setup.cj_k3.rho, "u": setup.cj_k3.u}
     else:
@@ -49,9 +61,10 @@ def _pct(x: float) -> str:
 def slab_table(rows: list[dict]) -> str:
     head = (
         "| run | method | N | p_peak GPa | vs JWL | vs k=3 | rho_peak | vs JWL | vs k=3 "
-        "| u_peak m/s | vs JWL | vs k=3 | L1 rho | L1 u | L1 p | front err (dx) | energy err |"
+        "| u_peak m/s | vs JWL | vs k=3 | L1 rho | L1 u | L1 p | front err (dx) | front m/s "
+        "| energy err |"
     )
-    lines = [head, "|" + "---|" * 17]
+    lines = [head, "|" + "---|" * 18]
     for r in rows:
         f = r["final"]
         j, k = f["cj_jwl_error"], f["cj_k3_error"]
@@ -61,7 +74,8 @@ def slab_table(rows: list[dict]) -> str:
             f"| {f['peak_density']:.0f} | {_pct(j['density'])} | {_pct(k['density'])} "
             f"| {f['peak_velocity']:.0f} | {_pct(j['velocity'])} | {_pct(k['velocity'])} "
             f"| {f['l1_density']:.4f} | {f['l1_velocity']:.4f} | {f['l1_pressure']:.4f} "
-            f"| {r['front_error_spacings_max']:.2f} | {r['energy_error']:.1e} |"
+            f"| {r['front_error_spacings_max']:.2f} | {r['front_speed']:.0f} "
+            f"| {r['energy_error']:.1e} |"
         )
     return "\n".join(lines)
 

@@ -8,10 +8,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from fvsph_cli.analysis.riemann import exact_riemann  # noqa: E402
 from fvsph_cli.analysis.runs import load_run  # noqa: E402
 from fvsph_cli.analysis.shocktube import tube_setup  # noqa: E402
 from fvsph_cli.analysis.slab import slab_setup  # noqa: E402
-from fvsph_cli.analysis.riemann import exact_riemann  # noqa: E402
 
 PANELS = (
     ("density", "density (kg/m³)", 1.0),
@@ -42,12 +42,24 @@ def plot_slab(outdir: Path, png: Path, title: str | None = None) -> Path:
                 continue
             x = snap["position"][:, 0] * 1e3
             order = np.argsort(x)
-            ax.plot(x[order], _field(snap, name)[order] * scale, "-", lw=0.9, color="C0",
-                    label="SPH" if k == 1 else None)
+            ax.plot(
+                x[order],
+                _field(snap, name)[order] * scale,
+                "-",
+                lw=0.9,
+                color="C0",
+                label="SPH" if k == 1 else None,
+            )
             xe = np.linspace(min(x.min(), 0.0), x.max(), 800) / 1e3
             ex = setup.exact.profile(xe - setup.x_det, snap["time"] - setup.t_det)
-            ax.plot(xe * 1e3, ex[exact_key[name]] * scale, "--", lw=0.7, color="k",
-                    label="exact (Taylor wave)" if k == 1 else None)
+            ax.plot(
+                xe * 1e3,
+                ex[exact_key[name]] * scale,
+                "--",
+                lw=0.7,
+                color="k",
+                label="exact (Taylor wave)" if k == 1 else None,
+            )
         ax.axhline(cj[name][0] * scale, color="C3", lw=2.0, label="CJ (JWL)")
         ax.axhline(cj[name][1] * scale, color="C2", lw=2.0, ls=":", label="CJ (k = 3)")
         ax.set_ylabel(label)
@@ -83,8 +95,9 @@ def plot_tube(outdir: Path, png: Path, title: str | None = None) -> Path:
         ax.grid(alpha=0.3)
     axes[0].legend()
     axes[-1].set_xlabel("x")
-    axes[0].set_title(title or f"{case.get('title', '')}: {case['solver']['method']}, "
-                      f"t = {snap['time']:.3g}")
+    axes[0].set_title(
+        title or f"{case.get('title', '')}: {case['solver']['method']}, t = {snap['time']:.3g}"
+    )
     fig.tight_layout()
     png.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(png, dpi=110)

@@ -2,7 +2,9 @@
 exact Riemann solution.
 
 L1 norm (a volume-weighted mean absolute error over a window that the end rarefactions of a
-finite tube have not reached): L1_q = sum_i |q_i - q_exact(x_i)| V_i / sum_i V_i, V_i = m_i/rho_i.
+finite tube have not reached): L1_q = sum_i |q_i - q_exact(x_i)| V_i / sum_i V_i, with V_i the
+length of line a particle covers (half the distance between its neighbours in x). Geometric
+volumes, not m_i/rho_i, so that a particle whose density has collapsed does not dominate.
 """
 
 from dataclasses import dataclass
@@ -38,12 +40,25 @@ def tube_setup(case: dict, window: tuple[float, float] | None = None) -> TubeSet
     return TubeSetup(tuple(left), tuple(right), float(mats[0]["gamma"]), float(x0), window)
 
 
+def line_volumes(x: np.ndarray) -> np.ndarray:
+    """Length of line each particle covers: half the gap to each neighbour in sorted order."""
+    order = np.argsort(x)
+    xs = x[order]
+    gaps = np.diff(xs)
+    covered = np.empty_like(xs)
+    covered[1:-1] = 0.5 * (gaps[:-1] + gaps[1:])
+    covered[0], covered[-1] = gaps[0], gaps[-1]
+    out = np.empty_like(x)
+    out[order] = covered
+    return out
+
+
 def tube_errors(snap: dict, setup: TubeSetup) -> dict:
     """L1 errors of density, velocity and pressure at the snapshot's time."""
     x = snap["position"][:, 0]
     inside = (x >= setup.window[0]) & (x <= setup.window[1])
     ex = exact_riemann(*setup.left, *setup.right, setup.gamma, x[inside], snap["time"], setup.x0)
-    vol = snap["mass"][inside] / snap["density"][inside]
+    vol = line_volumes(x)[inside]
     fields = {
         "density": (snap["density"][inside], ex["rho"]),
         "velocity": (snap["velocity"][inside, 0], ex["u"]),

@@ -42,7 +42,15 @@ class Derived:
 
 STR, INT, FLOAT, BOOL = "str", "int", "float", "bool"
 STRS, FLOATS, VECTOR = "list[str]", "list[float]", "vector"  # vector: `dimension` floats
-SCALAR_TYPES = {STR: STR, INT: INT, FLOAT: FLOAT, BOOL: BOOL, STRS: STR, FLOATS: FLOAT, VECTOR: FLOAT}
+SCALAR_TYPES = {
+    STR: STR,
+    INT: INT,
+    FLOAT: FLOAT,
+    BOOL: BOOL,
+    STRS: STR,
+    FLOATS: FLOAT,
+    VECTOR: FLOAT,
+}
 
 _INTERVAL = re.compile(r"^([\[(])\s*([^,\s]+)\s*,\s*([^,\s]+)\s*([\])])$")
 

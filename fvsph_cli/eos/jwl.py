@@ -21,7 +21,7 @@ def jwl_pressure(rho, e, rho0, A, B, R1, R2, omega):
 
 @njit(cache=True)
 def jwl_sound_speed_sq(rho, e, rho0, A, B, R1, R2, omega):
-    """Isentropic c^2 = (dp/drho)_e + (p/rho^2)(dp/de)_rho; may be negative far off the isentrope."""
+    """Isentropic c^2 = (dp/drho)_e + (p/rho^2)(dp/de)_rho; may be < 0 far off the isentrope."""
     V = rho0 / rho
     dV_drho = -V / rho
     e1 = math.exp(-R1 * V)

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fvsph_cli.io.paraview import ParaViewIndex
 from fvsph_cli.io.snapshot import write_snapshot
 from fvsph_cli.solver.state import State
 
@@ -30,16 +31,18 @@ def _json_default(obj):
 class OutputDir:
     """Owns OUTDIR: creates it, writes the snapshots and keeps the per-snapshot maxima."""
 
-    def __init__(self, outdir: Path, case_text: str):
+    def __init__(self, outdir: Path, case_text: str, formats: list[str] = ()):
         self.root = Path(outdir)
         (self.root / "snapshots").mkdir(parents=True, exist_ok=True)
         (self.root / "case.toml").write_text(case_text)
+        self.paraview = ParaViewIndex(self.root, list(formats))
         self.maxima: list[dict] = []
         self.count = 0
 
     def snapshot(self, state: State) -> None:
         path = self.root / "snapshots" / f"snap_{self.count:06d}.h5"
         write_snapshot(path, state)
+        self.paraview.add(path, state)
         self.count += 1
         speed = np.sqrt((state.v**2).sum(axis=1))
         self.maxima.append(
@@ -53,9 +56,10 @@ class OutputDir:
             }
         )
 
-    def write_summary(self, summary: dict) -> None:
+    def write_summary(self, summary: dict) -> dict:
         summary = dict(summary, snapshots=self.maxima)
         write_json_atomic(self.root / "summary.json", summary)
+        return summary
 
 
 def attach_log(outdir: Path, verbosity: int) -> logging.Handler:

@@ -74,22 +74,34 @@ def _continuity_pass(method, dim, n_real, x, v, rho, h, m, start, idx, d0, divv,
 
 @njit(cache=True, parallel=True)
 def _coupled_sweep(dim, n_real, x, rho, h, m, start, idx, d0, hdot, d_new):
-    """One fixed-point sweep of seed eq. 11: d_new_i = d0_i + sum_j m_j (hdot_i + hdot_j)/2 dW_ij/dh."""
+    """One Jacobi sweep of seed eq. 11 with eq. 14 substituted:
+
+    drho_i = d0_i + sum_j m_j (hdot_i + hdot_j)/2 dW_ij/dh + m_i hdot_i dW(0, h_i)/dh,
+    hdot_i = a_i drho_i, a_i = -h_i/(d rho_i). The terms in hdot_i are taken implicitly (they
+    are i's own unknown), the hdot_j of the neighbours from the previous sweep: the same fixed
+    point as plain substitution, but it converges where substitution diverges (contacts).
+    """
     for i in prange(n_real):
-        s = m[i] * hdot[i] * kernel_dwdh(0.0, h[i], dim)  # self pair: h_ii = h_i
+        a_i = -h[i] / (dim * rho[i])
+        own = m[i] * kernel_dwdh(0.0, h[i], dim)  # self pair: h_ii = h_i
+        others = 0.0
         for k in range(start[i], start[i + 1]):
             j = idx[k]
             r2 = 0.0
             for a in range(dim):
                 dx = x[i, a] - x[j, a]
                 r2 += dx * dx
-            s += m[j] * 0.5 * (hdot[i] + hdot[j]) * kernel_dwdh(math.sqrt(r2), 0.5 * (h[i] + h[j]), dim)
-        d_new[i] = d0[i] + s
+            w_h = m[j] * 0.5 * kernel_dwdh(math.sqrt(r2), 0.5 * (h[i] + h[j]), dim)
+            own += w_h
+            others += w_h * hdot[j]
+        d_new[i] = (d0[i] + others) / (1.0 - a_i * own)
 
 
 @njit(cache=True)
-def solve_coupled_density(dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, tol, max_iter, drho):
-    """Solve seed eqs. 11 and 14 together by fixed-point iteration from the standard estimate.
+def solve_coupled_density(
+    dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, tol, max_iter, drho
+):
+    """Solve seed eqs. 11 and 14 together by iteration, starting from the standard estimate.
 
     Returns (iterations, relative change at the last sweep). Converged when
     max|d_new - d| <= tol * max|d|.
@@ -100,7 +112,7 @@ def solve_coupled_density(dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, 
     d_new = np.empty(n_real)
     change = 0.0
     it = 0
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 (the count is returned)
         for i in range(n_real):
             hdot[i] = -h[i] * d[i] / (dim * rho[i])  # seed eq. 14
         _copy_to_ghosts(hdot, n_real, ghost_src)
@@ -120,8 +132,29 @@ def solve_coupled_density(dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, 
 
 @njit(cache=True, parallel=True)
 def _force_pass(
-    method, dim, n_real, x, v, rho, u, h, m, p, cs, f, divv, start, idx, alpha, beta, g1, g2,
-    drho_energy, acc, du, mu_max,
+    method,
+    dim,
+    n_real,
+    x,
+    v,
+    rho,
+    u,
+    h,
+    m,
+    p,
+    cs,
+    f,
+    divv,
+    start,
+    idx,
+    alpha,
+    beta,
+    g1,
+    g2,
+    drho_energy,
+    acc,
+    du,
+    mu_max,
 ):
     """Momentum and energy rates with viscosity and artificial heat; mu_max for the time step."""
     for i in prange(n_real):
@@ -153,18 +186,26 @@ def _force_pass(
             elif method == FVSPH_LITERAL:
                 coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * dwdr_ij / r
             else:
-                coef = m[j] * (
-                    f[i] * P_i * kernel_dwdr(r, h[i], dim)
-                    + f[j] * P_j * kernel_dwdr(r, h[j], dim)
-                    + pi_ij * dwdr_ij
-                ) / r
+                coef = (
+                    m[j]
+                    * (
+                        f[i] * P_i * kernel_dwdr(r, h[i], dim)
+                        + f[j] * P_j * kernel_dwdr(r, h[j], dim)
+                        + pi_ij * dwdr_ij
+                    )
+                    / r
+                )
             ax -= coef * dx0
             ay -= coef * dx1
             az -= coef * dx2
             visc_work += 0.5 * m[j] * pi_ij * vr * dwdr_ij / r
             q_j = g1 * h[j] * cs[j] + g2 * h[j] * h[j] * (abs(divv[j]) - divv[j])
             heat += (
-                m[j] * (q_i + q_j) * (u[i] - u[j]) * r * dwdr_ij
+                m[j]
+                * (q_i + q_j)
+                * (u[i] - u[j])
+                * r
+                * dwdr_ij
                 / (rho_ij * (r2 + 0.01 * h_ij * h_ij))
             )  # 2 * q_bar = q_i + q_j
         acc[i, 0] = ax
@@ -196,8 +237,19 @@ def compute_rates(method: int, dim: int, n_real: int, arrays: dict, nbr, params:
         drho_energy = d0
     elif method == FVSPH_LITERAL:
         it, change = solve_coupled_density(
-            dim, n_real, x, rho, h, m, start, idx, d0, ghost_src,
-            params["tolerance"], params["max_iterations"], drho,
+            dim,
+            n_real,
+            x,
+            rho,
+            h,
+            m,
+            start,
+            idx,
+            d0,
+            ghost_src,
+            params["tolerance"],
+            params["max_iterations"],
+            drho,
         )
         info = {"iterations": it, "change": change}
         drho_energy = drho
@@ -208,9 +260,29 @@ def compute_rates(method: int, dim: int, n_real: int, arrays: dict, nbr, params:
         info = {"iterations": 1, "change": 0.0}
     _copy_to_ghosts(f, n_real, ghost_src)
     _force_pass(
-        method, dim, n_real, x, v, rho, u, h, m, arrays["p"], arrays["cs"], f, divv, start, idx,
-        params["alpha"], params["beta"], params["g1"], params["g2"],
-        drho_energy, arrays["acc"], arrays["du"], arrays["mu_max"],
+        method,
+        dim,
+        n_real,
+        x,
+        v,
+        rho,
+        u,
+        h,
+        m,
+        arrays["p"],
+        arrays["cs"],
+        f,
+        divv,
+        start,
+        idx,
+        params["alpha"],
+        params["beta"],
+        params["g1"],
+        params["g2"],
+        drho_energy,
+        arrays["acc"],
+        arrays["du"],
+        arrays["mu_max"],
     )
     arrays["dh"][:n_real] = -h[:n_real] * drho[:n_real] / (dim * rho[:n_real])  # seed eq. 14
     return info

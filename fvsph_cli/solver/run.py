@@ -81,8 +81,14 @@ class Evaluator:
 
     def __call__(self, state: State) -> dict:
         update_burn(
-            state.t, state.t_light, state.ramp_time, state.lam, state.rho,
-            state.rho0, state.rho_cj, self.beta_burn,
+            state.t,
+            state.t_light,
+            state.ramp_time,
+            state.lam,
+            state.rho,
+            state.rho0,
+            state.rho_cj,
+            self.beta_burn,
         )
         state.update_eos()
         arrays = self.extended(state)
@@ -100,8 +106,14 @@ class Evaluator:
 def next_dt(state: State, case: dict) -> tuple[float, int]:
     solver = case["solver"]
     return time_step(
-        state.h, state.cs, state.v, state.acc, state.mu_max,
-        solver["viscosity"]["alpha"], solver["viscosity"]["beta"], solver["cfl"],
+        state.h,
+        state.cs,
+        state.v,
+        state.acc,
+        state.mu_max,
+        solver["viscosity"]["alpha"],
+        solver["viscosity"]["beta"],
+        solver["cfl"],
     )
 
 
@@ -140,8 +152,9 @@ class Run:
         s.neighbours_sum += info["mean_neighbours"]
         s.iterations_max = max(s.iterations_max, info["iterations"])
         s.iterations_sum += info["iterations"]
-        if info["iterations"] >= self.evaluate.params["max_iterations"] and info["change"] > (
-            self.evaluate.params["tolerance"]
+        if (
+            info["iterations"] >= self.evaluate.params["max_iterations"]
+            and info["change"] > (self.evaluate.params["tolerance"])
         ):
             s.non_converged_steps += 1
         s.dt_min = min(s.dt_min, dt)
@@ -185,7 +198,12 @@ class Run:
                 eta = (now - wall0) * (1 - frac) / max(frac, 1e-12)
                 log.info(
                     "t = %.4g s (%.1f%%)  step %d  dt = %.3g s  N = %d  ETA %.0f s",
-                    state.t, 100 * frac, state.step, dt, state.n, eta,
+                    state.t,
+                    100 * frac,
+                    state.step,
+                    dt,
+                    state.n,
+                    eta,
                 )
         else:
             self.status, self.reason = "done", "reached t_end"

@@ -1,0 +1,42 @@
+# fvsph: common tasks. `make help` lists them.
+PY ?= .venv/bin/python
+VENV ?= .venv
+
+.PHONY: help install run test lint format validation docs cases clean
+
+help:  ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F ':.*## ' '{printf "  %-12s %s\n", $$1, $$2}'
+
+install:  ## create .venv and install fvsph with the dev tools
+	python3 -m venv $(VENV)
+	$(VENV)/bin/pip install --upgrade pip
+	$(VENV)/bin/pip install -e '.[dev]'
+
+run:  ## run the paper's 1D TNT slab and draw its Fig. 2
+	$(VENV)/bin/fvsph run cases/tnt_slab_1d.toml
+	$(VENV)/bin/fvsph plot runs/tnt_slab_1d
+	$(VENV)/bin/fvsph compare runs/tnt_slab_1d
+
+test:  ## run the test suite
+	$(PY) -m pytest -q
+
+lint:  ## ruff lint and format check
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+
+format:  ## ruff format in place
+	$(VENV)/bin/ruff format .
+	$(VENV)/bin/ruff check --fix .
+
+validation:  ## regenerate docs/data and docs/figures of docs/validation.md (a few minutes)
+	$(PY) docs/scripts/validate_slab.py --long
+
+docs:  ## regenerate docs/case-reference.md from the schema
+	$(PY) -m fvsph_cli.case.schema > docs/case-reference.md
+
+cases:  ## check every case file
+	for f in cases/*.toml; do $(VENV)/bin/fvsph check $$f || exit 1; done
+
+clean:  ## remove runs and caches
+	rm -rf runs .pytest_cache .ruff_cache
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +

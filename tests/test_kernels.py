@@ -1,0 +1,54 @@
+import math
+
+import numpy as np
+import pytest
+
+from fvsph_cli.kernels import kernel_dwdh, kernel_dwdr, kernel_w
+
+
+def radial_integral(h: float, dim: int) -> float:
+    r = np.linspace(0.0, 2.0 * h, 20001)
+    w = np.array([kernel_w(ri, h, dim) for ri in r])
+    measure = {1: 2.0 * np.ones_like(r), 2: 2.0 * math.pi * r, 3: 4.0 * math.pi * r**2}[dim]
+    return float(np.trapezoid(w * measure, r))
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("h", [1e-3, 0.7])
+def test_kernel_is_normalised(dim, h):
+    assert radial_integral(h, dim) == pytest.approx(1.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_kernel_vanishes_beyond_support(dim):
+    assert kernel_w(2.0, 1.0, dim) == 0.0
+    assert kernel_w(2.5, 1.0, dim) == 0.0
+    assert kernel_dwdr(2.0, 1.0, dim) == 0.0
+    assert kernel_dwdh(2.0, 1.0, dim) == 0.0
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("q", [0.0, 0.3, 0.99, 1.01, 1.5, 1.97])
+def test_derivatives_match_finite_differences(dim, q):
+    h = 0.013
+    r = q * h
+    eps = 1e-7 * h
+    fd_h = (kernel_w(r, h + eps, dim) - kernel_w(r, h - eps, dim)) / (2 * eps)
+    assert kernel_dwdh(r, h, dim) == pytest.approx(fd_h, rel=1e-6, abs=1e-6 / h ** (dim + 1))
+    if q > 0:
+        fd_r = (kernel_w(r + eps, h, dim) - kernel_w(r - eps, h, dim)) / (2 * eps)
+        assert kernel_dwdr(r, h, dim) == pytest.approx(fd_r, rel=1e-6, abs=1e-6 / h ** (dim + 1))
+
+
+def test_self_term_of_dwdh_is_nonzero():
+    # the fvsph sums need j = i: dW(0, h)/dh = -d sigma f(0) / h^(d+1)
+    assert kernel_dwdh(0.0, 1.0, 1) == pytest.approx(-2.0 / 3.0)
+
+
+@pytest.mark.parametrize("h_factor, rel", [(1.5, 5e-3), (2.0, 1e-12)])
+def test_lattice_sum_reproduces_density_in_1d(h_factor, rel):
+    # the cubic spline sums to 1 on a lattice exactly at h = 2 dx, to 0.4 % at 1.5 dx
+    dx, rho = 0.01, 1630.0
+    offsets = np.arange(-5, 6) * dx
+    total = sum(rho * dx * kernel_w(abs(o), h_factor * dx, 1) for o in offsets)
+    assert total == pytest.approx(rho, rel=rel)
