@@ -52,22 +52,10 @@ def test_rigid_wall_keeps_a_stagnant_core(run_case_file):
     assert abs(summary["energy"]["relative_error"]) < 1e-2
 
 
-def test_snapshot_fields_follow_the_contract(run_case_file):
+def test_snapshot_fields_follow_the_contract(run_case_file, snapshot_fields):
     outdir, _ = run_case_file("tnt_slab_1d.toml", max_steps=3)
     _, snaps = load_run(outdir)
-    fields = {
-        "position",
-        "velocity",
-        "density",
-        "pressure",
-        "internal_energy",
-        "smoothing_length",
-        "mass",
-        "burn_fraction",
-        "lighting_time",
-        "id",
-    }
-    assert fields <= set(snaps[0])
+    assert snapshot_fields <= set(snaps[0])
     assert snaps[0]["position"].shape == (126, 3)
     assert np.all(snaps[0]["position"][:, 1:] == 0.0)
     assert np.allclose(snaps[0]["lighting_time"], snaps[0]["position"][:, 0] / 6930.0)
@@ -81,3 +69,12 @@ def test_fvsph_is_stable_at_long_travel(run_case_file):
     final = run_metrics(outdir)["final"]
     assert abs(final["cj_jwl_error"]["pressure"]) < 0.10
     assert final["l1_pressure"] < 0.02  # 0.0066 measured; 0.034 at 126
+
+
+def test_plane_detonator_at_the_end_lights_like_a_point(run_case_file):
+    outdir, _ = run_case_file(
+        "tnt_slab_1d.toml", ['detonators.0.kind="plane"', "detonators.0.normal=[1.0]"], max_steps=2
+    )
+    _, snaps = load_run(outdir)
+    x = snaps[0]["position"][:, 0]
+    assert np.allclose(snaps[0]["lighting_time"], x / 6930.0, rtol=1e-12)

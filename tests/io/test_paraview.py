@@ -4,18 +4,6 @@ import h5py
 import numpy as np
 import pyvista as pv
 
-FIELDS = {
-    "velocity",
-    "density",
-    "pressure",
-    "internal_energy",
-    "smoothing_length",
-    "mass",
-    "burn_fraction",
-    "lighting_time",
-    "id",
-}
-
 
 def _mesh(reader, k):
     reader.set_active_time_value(reader.time_values[k])
@@ -23,7 +11,8 @@ def _mesh(reader, k):
     return mesh[0] if isinstance(mesh, pv.MultiBlock) else mesh
 
 
-def test_xdmf_and_pvd_match_the_hdf5_snapshots(run_case_file):
+def test_xdmf_and_pvd_match_the_hdf5_snapshots(run_case_file, snapshot_fields):
+    fields = snapshot_fields - {"position"}
     outdir, summary = run_case_file(
         "tnt_slab_1d.toml", ['output.formats=["hdf5", "xdmf", "vtu"]', "solver.t_end=3e-6"]
     )
@@ -37,7 +26,7 @@ def test_xdmf_and_pvd_match_the_hdf5_snapshots(run_case_file):
             ref = {name: f["particles"][name][...] for name in f["particles"]}
         for reader in (xdmf, pvd):
             mesh = _mesh(reader, k)
-            assert FIELDS <= set(mesh.point_data.keys())
+            assert fields <= set(mesh.point_data.keys())
             assert np.allclose(mesh.points, ref["position"])
-            for name in FIELDS:
+            for name in fields:
                 assert np.array_equal(np.asarray(mesh.point_data[name]), ref[name]), name
