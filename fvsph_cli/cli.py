@@ -73,18 +73,55 @@ def run(case_file, outdir, overrides, threads, max_steps, quiet, verbose) -> Non
     """Run CASE_FILE to its end time and write snapshots, summary and log to OUTDIR."""
     case = _load(case_file, overrides)
     _set_threads(threads)
+    from fvsph_cli.simulate import prepare, run_case
+
+    try:
+        state = prepare(case)  # refuses what does not fit before OUTDIR is touched
+    except CaseError as exc:
+        _fail_input(f"{case_file}: {exc}" if not exc.source else str(exc))
     outdir = Path(outdir or Path("runs") / Path(case_file).stem)
     _clear_previous(outdir)
-    from fvsph_cli.simulate import run_case
-
     summary = run_case(
-        case, dump_case(case), outdir, max_steps=max_steps, verbosity=-1 if quiet else int(verbose)
+        case,
+        dump_case(case),
+        outdir,
+        max_steps=max_steps,
+        verbosity=_verbosity(quiet, verbose),
+        state=state,
     )
+    _exit_for(summary, outdir)
+
+
+@main.command()
+@click.argument("outdir", type=click.Path(file_okay=False))
+@click.option("--threads", type=int, help="Numba threads (default: all cores).")
+@click.option("--max-steps", type=click.IntRange(min=1), help="Stop after this many steps.")
+@click.option("-q", "--quiet", is_flag=True, help="Log to OUTDIR/log.txt only.")
+@click.option("-v", "--verbose", is_flag=True, help="More detail on the terminal.")
+def resume(outdir, threads, max_steps, quiet, verbose) -> None:
+    """Continue OUTDIR from OUTDIR/checkpoint.h5 to the case's end time."""
+    _set_threads(threads)
+    from fvsph_cli.simulate import load_for_resume, resume_run
+
+    try:
+        load_for_resume(Path(outdir))  # every check before anything in OUTDIR changes
+    except CaseError as exc:
+        _fail_input(str(exc))
+    summary = resume_run(Path(outdir), max_steps=max_steps, verbosity=_verbosity(quiet, verbose))
+    _exit_for(summary, Path(outdir))
+
+
+def _verbosity(quiet: bool, verbose: bool) -> int:
+    return -1 if quiet else int(verbose)
+
+
+def _exit_for(summary: dict, outdir: Path) -> None:
     status = summary["status"]
     if status == "failed":
         click.echo(f"run failed: {summary['reason']} (see {outdir}/summary.json)", err=True)
         sys.exit(EXIT_FAILED)
     if status == "interrupted":
+        click.echo(f"interrupted; continue with: fvsph resume {outdir}", err=True)
         sys.exit(EXIT_INTERRUPTED)
 
 
@@ -96,7 +133,10 @@ def check(case_file, overrides) -> None:
     case = _load(case_file, overrides)
     from fvsph_cli.simulate import estimate
 
-    est = estimate(case)
+    try:
+        est = estimate(case)
+    except CaseError as exc:
+        _fail_input(f"{case_file}: {exc}" if not exc.source else str(exc))
     click.echo(f"{case_file}: ok")
     for key, value in est.items():
         click.echo(f"  {key}: {value}")
@@ -135,7 +175,20 @@ def info(outdir) -> None:
     type=click.Path(dir_okay=False),
     help="PNG path (one run only); default OUTDIR/fig2.png or OUTDIR/profiles.png.",
 )
-def plot(outdirs, output) -> None:
+@click.option(
+    "--render",
+    "render_field",
+    metavar="FIELD",
+    help="Instead, render the particles coloured by FIELD in 3D (pyvista, off screen).",
+)
+@click.option(
+    "--snapshot",
+    type=int,
+    default=-1,
+    show_default=True,
+    help="With --render: which snapshot (0 = first, -1 = last).",
+)
+def plot(outdirs, output, render_field, snapshot) -> None:
     """Draw the profiles of each run (the seed's Fig. 2 for a 1D slab) to PNG."""
     from fvsph_cli.analysis.plot import plot_run
 
@@ -143,8 +196,14 @@ def plot(outdirs, output) -> None:
         _fail_input("--output: only with a single OUTDIR")
     for outdir in outdirs:
         try:
-            png = plot_run(Path(outdir), Path(output) if output else None)
-        except (FileNotFoundError, ValueError) as exc:
+            if render_field:
+                from fvsph_cli.analysis.render import render_snapshot
+
+                png = Path(output) if output else Path(outdir) / f"render_{render_field}.png"
+                png = render_snapshot(Path(outdir), png, render_field, snapshot)
+            else:
+                png = plot_run(Path(outdir), Path(output) if output else None)
+        except (FileNotFoundError, ValueError, IndexError) as exc:
             _fail_input(str(exc))
         click.echo(str(png))
 

@@ -1,22 +1,34 @@
-"""Run a resolved case into an output directory (orchestration only; physics lives in solver/)."""
+"""Run or resume a resolved case in an output directory (orchestration only; physics lives in
+solver/): particles, signals, progress, checkpoints, summary."""
 
 import logging
 import os
 import platform
+import signal
+import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
 from fvsph_cli import __version__
+from fvsph_cli.case import CaseError, loads_case
+from fvsph_cli.io.checkpoint import (
+    CheckpointError,
+    read_checkpoint,
+    restore_state,
+    write_checkpoint,
+)
 from fvsph_cli.io.output import OutputDir, attach_log
 from fvsph_cli.solver.run import Run, method_code
-from fvsph_cli.solver.state import build_state
+from fvsph_cli.solver.state import State, build_state
 
 log = logging.getLogger("fvsph")
+BYTES_PER_PARTICLE = 4096  # state, ghosts, neighbour lists and rate work arrays, generously
 
 
-def energy_mass(state) -> dict:
+def energy_mass(state: State) -> dict:
     return {
         "kinetic": state.kinetic_energy(),
         "internal": state.internal_energy(),
@@ -42,32 +54,150 @@ def balance(initial: dict, final: dict) -> dict:
     }
 
 
-def run_case(
-    case: dict, case_text: str, outdir: Path, max_steps: int | None = None, verbosity: int = 0
-) -> dict:
-    """Build the particles, run to t_end (or max_steps) and write OUTDIR. Returns the summary."""
-    out = OutputDir(outdir, case_text, case["output"]["formats"])
-    handler = attach_log(outdir, verbosity)
-    wall0 = time.perf_counter()
-    state = build_state(case)
-    solver = case["solver"]
-    log.info(
-        "fvsph %s: %s | method %s | %dD | %d particles | t_end %.4g s",
-        __version__,
-        case.get("title", ""),
-        solver["method"],
-        state.dim,
-        state.n,
-        solver["t_end"],
-    )
-    initial = energy_mass(state)
-    run = Run(case, state, out.snapshot, max_steps=max_steps)
+def available_memory() -> int:
+    """Bytes of physical memory available now (total memory where that is unknown)."""
     try:
-        status = run.run()
-    except KeyboardInterrupt:
-        run.status, run.reason = "interrupted", "interrupted by the user"
-        status = run.status
-    wall = time.perf_counter() - wall0
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError):  # pragma: no cover - non-POSIX
+        return 1 << 62
+
+
+def prepare(case: dict) -> State:
+    """Particles for the case, refusing before allocation what cannot fit in memory and after
+    filling bodies that come out empty. Raises CaseError (bad input, exit 2)."""
+    total = 0
+    for k, body in enumerate(case["bodies"]):
+        total += int(body["particles"])
+        need = total * BYTES_PER_PARTICLE
+        if need > available_memory():
+            raise CaseError(
+                f"{total} particles need about {need / 2**30:.1f} GiB, more than the "
+                f"{available_memory() / 2**30:.1f} GiB of memory available",
+                f"bodies.{k}.particles",
+                body["particles"],
+                "fewer particles (a larger spacing)",
+            )
+    state = build_state(case)
+    counts = np.bincount(state.body, minlength=len(case["bodies"]))
+    for k, count in enumerate(counts):
+        if count == 0:
+            raise CaseError(
+                "no particles left in this body (subtract removes it all)",
+                f"bodies.{k}",
+                None,
+                "a shape with volume left after subtract",
+            )
+    return state
+
+
+class Progress:
+    """A one-line progress report on a terminal (never into log files); quiet under -q."""
+
+    def __init__(self, enabled: bool, interval: float = 0.5):
+        self.enabled = enabled
+        self.interval = interval
+        self.wall0 = time.perf_counter()
+        self.frac0 = None
+        self.last = 0.0
+        self.shown = False
+
+    def __call__(self, state: State, dt: float, frac: float) -> None:
+        if not self.enabled:
+            return
+        now = time.perf_counter()
+        if self.frac0 is None:
+            self.frac0 = frac
+        if now - self.last < self.interval:
+            return
+        self.last = now
+        done = max(frac - self.frac0, 1e-12)
+        eta = (now - self.wall0) * (1.0 - frac) / done
+        sys.stderr.write(
+            f"\r  t = {state.t:.4g} s ({100 * frac:5.1f}%)  step {state.step}  dt = {dt:.3g} s"
+            f"  N = {state.n}  ETA {eta:6.0f} s "
+        )
+        sys.stderr.flush()
+        self.shown = True
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+@contextmanager
+def graceful_signals(run: Run):
+    """SIGINT/SIGTERM ask the run to stop after the current step (then it checkpoints); a
+    second SIGINT stops at once."""
+
+    def handler(signum, frame):
+        if run.stop_requested and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        run.stop_requested = True
+        log.info("signal %d: stopping after this step and writing a checkpoint", signum)
+
+    old = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        for s in old:
+            signal.signal(s, handler)
+    except ValueError:  # not the main thread: no signal handling
+        old = {}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def _execute(
+    case,
+    case_text,
+    state,
+    out: OutputDir,
+    outdir: Path,
+    max_steps,
+    verbosity,
+    resume=None,
+    wall_before=0.0,
+    initial=None,
+) -> dict:
+    solver = case["solver"]
+    progress = Progress(enabled=verbosity >= 0 and sys.stderr.isatty())
+
+    def on_checkpoint(st, dt_next):
+        book = dict(
+            run.book(dt_next),
+            **out.bookkeeping(),
+            initial=initial,
+            case_text=case_text,
+            wall_s=wall_before + time.perf_counter() - wall0,
+        )
+        write_checkpoint(outdir, st, book)
+        log.debug("checkpoint at t = %.6g s, step %d", st.t, st.step)
+
+    def on_output(st):
+        out.snapshot(st)
+        log.debug("snapshot %d at t = %.6g s, step %d", out.count - 1, st.t, st.step)
+
+    wall0 = time.perf_counter()
+    run = Run(
+        case,
+        state,
+        on_output,
+        max_steps=max_steps,
+        on_checkpoint=on_checkpoint,
+        on_progress=progress,
+        resume=resume,
+    )
+    with graceful_signals(run):
+        try:
+            status = run.run()
+        except KeyboardInterrupt:  # a second Ctrl-C: stop at once, no checkpoint
+            run.status = status = "interrupted"
+            run.reason = "interrupted at once (second SIGINT); the last checkpoint stays"
+        finally:
+            progress.close()
+    wall = wall_before + time.perf_counter() - wall0
     st = run.stats
     summary = {
         "status": status,
@@ -90,6 +220,7 @@ def run_case(
             "mean": st.iterations_sum / max(st.steps, 1),
             "non_converged_steps": st.non_converged_steps,
         },
+        "resumed": resume is not None,
         "threads": _threads(),
         "version": __version__,
         "host": platform.node(),
@@ -106,9 +237,118 @@ def run_case(
         wall,
         summary["energy"]["relative_error"],
     )
+    return summary
+
+
+def run_case(
+    case: dict,
+    case_text: str,
+    outdir: Path,
+    max_steps: int | None = None,
+    verbosity: int = 0,
+    state: State | None = None,
+) -> dict:
+    """Build the particles, run to t_end (or max_steps) and write OUTDIR. Returns the summary."""
+    state = state if state is not None else prepare(case)
+    outdir = Path(outdir)
+    out = OutputDir(outdir, case_text, case["output"]["formats"])
+    handler = attach_log(outdir, verbosity)
+    try:
+        solver = case["solver"]
+        log.info(
+            "fvsph %s: %s | method %s | %dD | %d particles | t_end %.4g s",
+            __version__,
+            case.get("title", ""),
+            solver["method"],
+            state.dim,
+            state.n,
+            solver["t_end"],
+        )
+        return _execute(
+            case, case_text, state, out, outdir, max_steps, verbosity, initial=energy_mass(state)
+        )
+    finally:
+        _detach(handler)
+
+
+def load_for_resume(outdir: Path) -> tuple[dict, State, dict]:
+    """The case, the restored state and the book of OUTDIR's checkpoint, after checking that
+    they belong together. Raises CaseError (exit 2) on any mismatch."""
+    outdir = Path(outdir)
+    case_file = outdir / "case.toml"
+    if not case_file.exists():
+        raise CaseError(f"{outdir}: not an fvsph output directory (no case.toml)")
+    case_text = case_file.read_text()
+    case = loads_case(case_text, source=str(case_file))
+    try:
+        arrays, attrs = read_checkpoint(outdir)
+    except CheckpointError as exc:
+        raise CaseError(str(exc)) from None
+    ck_case = attrs["book"].get("case_text")
+    if ck_case != case_text:
+        first = _first_difference(ck_case or "", case_text)
+        raise CaseError(
+            f"checkpoint mismatch: checkpoint.h5 was written for another case "
+            f"(first difference: {first})",
+            "checkpoint.h5",
+            None,
+            "the checkpoint of the run whose case.toml is in OUTDIR",
+        )
+    state = build_state(case)
+    for what, want, got in (
+        ("particle count", state.n, int(attrs["n_particles"])),
+        ("dimension", state.dim, int(attrs["dimension"])),
+    ):
+        if want != got:
+            raise CaseError(
+                f"checkpoint mismatch: {what} {got} in checkpoint.h5, {want} in case.toml",
+                "checkpoint.h5",
+                got,
+            )
+    restore_state(state, arrays, attrs)
+    if attrs["version"] != __version__:
+        log.warning(
+            "checkpoint written by fvsph %s, resuming with %s", attrs["version"], __version__
+        )
+    return case, state, attrs["book"]
+
+
+def _first_difference(a: str, b: str) -> str:
+    for k, (la, lb) in enumerate(zip(a.splitlines(), b.splitlines(), strict=False), 1):
+        if la != lb:
+            return f"line {k}: {la!r} in the checkpoint, {lb!r} in case.toml"
+    return "different lengths"
+
+
+def resume_run(outdir: Path, max_steps: int | None = None, verbosity: int = 0) -> dict:
+    """Continue OUTDIR from its checkpoint to the case's end time."""
+    outdir = Path(outdir)
+    case, state, book = load_for_resume(outdir)
+    case_text = (outdir / "case.toml").read_text()
+    out = OutputDir(outdir, None, case["output"]["formats"])
+    out.restore(book)
+    handler = attach_log(outdir, verbosity)
+    try:
+        log.info("resuming %s at t = %.6g s, step %d", outdir, state.t, state.step)
+        return _execute(
+            case,
+            case_text,
+            state,
+            out,
+            outdir,
+            max_steps,
+            verbosity,
+            resume=book,
+            wall_before=book["wall_s"],
+            initial=book["initial"],
+        )
+    finally:
+        _detach(handler)
+
+
+def _detach(handler: logging.Handler) -> None:
     logging.getLogger("fvsph").removeHandler(handler)
     handler.close()
-    return summary
 
 
 def _threads() -> int:
@@ -121,14 +361,15 @@ def estimate(case: dict) -> dict:
     """Particle count, dimension and a cost estimate from one rate evaluation at t = 0."""
     from fvsph_cli.solver.run import Evaluator, Stats, next_dt
 
-    state = build_state(case)
+    state = prepare(case)
     evaluator = Evaluator(case, Stats())
     info = evaluator(state)
     dt, _ = next_dt(state, case)
     steps = int(np.ceil(case["solver"]["t_end"] / dt))
-    per_body = {}
-    for k, body in enumerate(case["bodies"]):
-        per_body[f"body {k} ({body['material']})"] = int(body["particles"])
+    counts = np.bincount(state.body, minlength=len(case["bodies"]))
+    per_body = {
+        f"body {k} ({body['material']})": int(counts[k]) for k, body in enumerate(case["bodies"])
+    }
     return {
         "title": case.get("title", ""),
         "dimension": state.dim,
@@ -139,5 +380,5 @@ def estimate(case: dict) -> dict:
         "mean neighbours at t = 0": round(info["mean_neighbours"], 1),
         "initial dt (s)": f"{dt:.3g}",
         "estimated steps (at the initial dt; detonation shortens it)": steps,
-        "estimated memory (MB)": round(state.n * 600 / 1e6 + 50, 1),
+        "estimated memory (MB)": round(state.n * BYTES_PER_PARTICLE / 1e6 + 60, 1),
     }

@@ -33,24 +33,62 @@ BAD_SETS = [
     ("solver.cfl=5.0", "solver.cfl"),
     ("solver.cfll=0.3", "did you mean 'cfl'"),
     ('solver.method="sph"', "solver.method"),
+    ("solver.t_end=-1e-6", "solver.t_end"),
+    ("solver.t_end=inf", "solver.t_end"),
+    ("solver.h_factor=10.0", "solver.h_factor"),
+    ("solver.viscosity={alpha = 1.0, beta = 2.0, gamma = 1.0}", "solver.viscosity.gamma"),
     ("bodies.0.particles=0", "bodies.0.particles"),
+    ("bodies.0.spacing=0.0", "bodies.0.spacing"),
+    ("bodies.0.spacing=-1e-3", "bodies.0.spacing"),
     ("bodies.3.spacing=1e-3", "bodies.3"),
     ('bodies.0.material="RDX"', "bodies.0.material"),
+    ("bodies.0.v=[1.0, 2.0]", "bodies.0.v"),
+    ("bodies.0.shape.x1=-1.0", "bodies.0.shape"),
+    ("bodies.0.particles=100000000000000", "bodies.0.particles"),  # memory, before allocating
+    ('bodies.0.subtract=[{kind = "segment", x0 = -1.0, x1 = 1.0}]', "bodies.0"),  # empty
     ("materials.TNT.D=nan", "materials.TNT.D"),
+    ("materials.TNT.rho0=-5.0", "materials.TNT.rho0"),
+    ('materials.TNT.eos="jwll"', "did you mean 'jwl'"),
     ("detonators.0.position=[0.0, 1.0]", "detonators.0.position"),
+    ('detonators.0.kind="line"', "detonators.0.kind"),
     ("output.times=[1e-3]", "output.times"),
+    ("output.every=0.0", "output.every"),
+    ('output.formats=["vtk"]', "output.formats"),
+    ("burn.ramp=-1.0", "burn.ramp"),
     ('domain.symmetry=["y"]', "domain.symmetry"),
+    ("domain.dimension=4", "domain.dimension"),
+    ("title=3", "title"),
+    ("solver", "key.path=value"),
 ]
 
 
-@pytest.mark.parametrize("override, fragment", BAD_SETS)
-def test_bad_input_exits_2_naming_the_key(override, fragment, tmp_path):
+@pytest.fixture
+def existing_outdir(tmp_path):
+    """An output directory from an earlier run: bad input must leave it exactly as it is."""
     out = tmp_path / "out"
-    res = invoke("run", CASES / "tnt_slab_1d.toml", "-o", out, "--set", override)
-    assert res.exit_code == 2
-    assert fragment in res.output
-    assert "Traceback" not in res.output
-    assert not out.exists()  # bad input creates no output directory
+    (out / "snapshots").mkdir(parents=True)
+    (out / "snapshots" / "snap_000000.h5").write_bytes(b"earlier run")
+    (out / "summary.json").write_text("{}")
+    return out
+
+
+def _tree(path: Path) -> dict:
+    return {p: p.read_bytes() for p in sorted(path.rglob("*")) if p.is_file()}
+
+
+@pytest.mark.parametrize("override, fragment", BAD_SETS)
+def test_bad_input_exits_2_naming_the_key(override, fragment, tmp_path, existing_outdir):
+    fresh = tmp_path / "fresh"
+    for out in (fresh, existing_outdir):
+        before = _tree(out) if out.exists() else None
+        res = invoke("run", CASES / "tnt_slab_1d.toml", "-o", out, "--set", override)
+        assert res.exit_code == 2, res.output
+        assert fragment in res.output
+        assert "Traceback" not in res.output
+        if before is None:
+            assert not out.exists()  # bad input creates no output directory
+        else:
+            assert _tree(out) == before  # and damages none
 
 
 def test_toml_syntax_error_names_the_line(tmp_path):
@@ -61,11 +99,22 @@ def test_toml_syntax_error_names_the_line(tmp_path):
     assert "line 2" in res.output
 
 
-def test_missing_file_and_bad_arguments(tmp_path):
-    assert invoke("run", tmp_path / "nope.toml").exit_code == 2
-    assert invoke("run", CASES / "tnt_slab_1d.toml", "--threads", 0).exit_code == 2
-    assert invoke("run", CASES / "tnt_slab_1d.toml", "--max-steps", 0).exit_code == 2
-    assert invoke("frobnicate").exit_code == 2
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["run", "nope.toml"], "cannot read"),
+        (["run", CASES / "tnt_slab_1d.toml", "--threads", 0], "--threads"),
+        (["run", CASES / "tnt_slab_1d.toml", "--threads", 999], "--threads"),
+        (["run", CASES / "tnt_slab_1d.toml", "--max-steps", 0], "--max-steps"),
+        (["check", CASES / "tnt_slab_1d.toml", "--set", "solver.cfl=-1.0"], "solver.cfl"),
+        (["frobnicate"], "No such command"),
+    ],
+)
+def test_bad_arguments_exit_2(args, fragment, tmp_path):
+    res = invoke(*args, "-o", tmp_path / "out") if args[0] == "run" else invoke(*args)
+    assert res.exit_code == 2, res.output
+    assert fragment in res.output
+    assert not (tmp_path / "out").exists()
 
 
 def test_run_info_compare_plot(tmp_path):

@@ -486,6 +486,7 @@ def _finish_output(v: _Validator, output: dict, path: KeyPath) -> dict:
         output.pop("every", None)
     else:
         output.setdefault("every", t_end / 10.0)
+    output.setdefault("checkpoint_every", t_end / 5.0)
     return _ordered(output, schema.OUTPUT)
 
 

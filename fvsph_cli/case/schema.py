@@ -493,6 +493,14 @@ SOLVER = Table(
         Key("cfl", FLOAT, 0.3, bounds="(0, 2]", doc="Courant number of the time step"),
         Key("t_end", FLOAT, unit="s", bounds=_POSITIVE, doc="end time"),
         Key("max_steps", INT, 10_000_000, bounds="[1, inf)", doc="safety cap on time steps"),
+        Key(
+            "dt_min",
+            FLOAT,
+            0.0,
+            "s",
+            "the run fails if the time step falls below this; 0 = 1e-6 of the first step",
+            _NONNEGATIVE,
+        ),
         VISCOSITY,
         HEAT,
         FVSPH,
@@ -501,7 +509,7 @@ SOLVER = Table(
 
 OUTPUT = Table(
     "output",
-    "Snapshots.",
+    "Snapshots and restart checkpoints.",
     keys=(
         Key(
             "every",
@@ -526,6 +534,22 @@ OUTPUT = Table(
             choices=("hdf5", "xdmf", "vtu"),
             unique=True,
             doc="HDF5 snapshots are always written; xdmf / vtu add ParaView files",
+        ),
+        Key(
+            "checkpoint_every",
+            FLOAT,
+            Derived("solver.t_end / 5"),
+            "s",
+            "simulated time between restart checkpoints (OUTDIR/checkpoint.h5)",
+            _POSITIVE,
+        ),
+        Key(
+            "checkpoint_wall",
+            FLOAT,
+            600.0,
+            "s",
+            "also write a checkpoint after this much wall-clock time; 0 = off",
+            _NONNEGATIVE,
         ),
     ),
     exclusive=(("every", "times"),),

@@ -31,10 +31,11 @@ def _json_default(obj):
 class OutputDir:
     """Owns OUTDIR: creates it, writes the snapshots and keeps the per-snapshot maxima."""
 
-    def __init__(self, outdir: Path, case_text: str, formats: list[str] = ()):
+    def __init__(self, outdir: Path, case_text: str | None, formats: list[str] = ()):
         self.root = Path(outdir)
         (self.root / "snapshots").mkdir(parents=True, exist_ok=True)
-        (self.root / "case.toml").write_text(case_text)
+        if case_text is not None:  # None: resuming, the case file stays as it is
+            (self.root / "case.toml").write_text(case_text)
         self.paraview = ParaViewIndex(self.root, list(formats))
         self.maxima: list[dict] = []
         self.count = 0
@@ -55,6 +56,21 @@ class OutputDir:
                 "max_speed": float(speed.max()),
             }
         )
+
+    def bookkeeping(self) -> dict:
+        """What a checkpoint needs to continue this directory's snapshot series."""
+        return {
+            "snapshot_count": self.count,
+            "maxima": self.maxima,
+            "xdmf_grids": self.paraview.xdmf_grids,
+            "pvd_entries": self.paraview.pvd_entries,
+        }
+
+    def restore(self, book: dict) -> None:
+        self.count = book["snapshot_count"]
+        self.maxima = list(book["maxima"])
+        self.paraview.xdmf_grids = list(book["xdmf_grids"])
+        self.paraview.pvd_entries = list(book["pvd_entries"])
 
     def write_summary(self, summary: dict) -> dict:
         summary = dict(summary, snapshots=self.maxima)

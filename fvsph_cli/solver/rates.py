@@ -103,8 +103,8 @@ def solve_coupled_density(
 ):
     """Solve seed eqs. 11 and 14 together by iteration, starting from the standard estimate.
 
-    Returns (iterations, relative change at the last sweep). Converged when
-    max|d_new - d| <= tol * max|d|.
+    Returns (iterations, relative change at the last sweep, particle of the largest change).
+    Converged when max|d_new - d| <= tol * max|d|.
     """
     n_all = rho.shape[0]
     hdot = np.zeros(n_all)
@@ -112,6 +112,7 @@ def solve_coupled_density(
     d_new = np.empty(n_real)
     change = 0.0
     it = 0
+    worst = 0
     for it in range(1, max_iter + 1):  # noqa: B007 (the count is returned)
         for i in range(n_real):
             hdot[i] = -h[i] * d[i] / (dim * rho[i])  # seed eq. 14
@@ -121,13 +122,15 @@ def solve_coupled_density(
         diff = 0.0
         for i in range(n_real):
             scale = max(scale, abs(d_new[i]))
-            diff = max(diff, abs(d_new[i] - d[i]))
+            if abs(d_new[i] - d[i]) > diff:
+                diff = abs(d_new[i] - d[i])
+                worst = i
             d[i] = d_new[i]
         change = diff / scale if scale > 0.0 else 0.0
         if change <= tol:
             break
     drho[:n_real] = d
-    return it, change
+    return it, change, worst
 
 
 @njit(cache=True, parallel=True)
@@ -230,13 +233,13 @@ def compute_rates(method: int, dim: int, n_real: int, arrays: dict, nbr, params:
     g_own = np.zeros(n_all)
     _continuity_pass(method, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own)
     _copy_to_ghosts(divv, n_real, ghost_src)
-    info = {"iterations": 0, "change": 0.0}
+    info = {"iterations": 0, "change": 0.0, "worst": 0}
     drho = arrays["drho"]
     if method == STANDARD:
         drho[:n_real] = d0[:n_real]
         drho_energy = d0
     elif method == FVSPH_LITERAL:
-        it, change = solve_coupled_density(
+        it, change, worst = solve_coupled_density(
             dim,
             n_real,
             x,
@@ -251,13 +254,13 @@ def compute_rates(method: int, dim: int, n_real: int, arrays: dict, nbr, params:
             params["max_iterations"],
             drho,
         )
-        info = {"iterations": it, "change": change}
+        info = {"iterations": it, "change": change, "worst": worst}
         drho_energy = drho
     else:
         # eqs. 11 + 14 with the kernel at h_i close in one step: drho_i = f_i * g_own_i
         drho[:n_real] = f[:n_real] * g_own[:n_real]
         drho_energy = drho
-        info = {"iterations": 1, "change": 0.0}
+        info = {"iterations": 1, "change": 0.0, "worst": 0}
     _copy_to_ghosts(f, n_real, ghost_src)
     _force_pass(
         method,

@@ -132,19 +132,67 @@ def output_times(case: dict) -> list[float]:
     return times
 
 
-class Run:
-    """One simulation from t = 0 to t_end, calling `on_output(state)` at every output time."""
+class Failure(Exception):
+    """The run cannot go on: reason and the offending particle ids."""
 
-    def __init__(self, case: dict, state: State, on_output, max_steps: int | None = None):
+    def __init__(self, reason: str, ids=()):
+        super().__init__(reason)
+        self.reason = reason
+        self.ids = [int(i) for i in list(ids)[:20]]
+
+
+H_COLLAPSE = 1e-3  # h below this fraction of its initial value: the run has collapsed
+DT_FLOOR = 1e-6  # default dt floor, as a fraction of the first time step
+
+
+class Run:
+    """One simulation to t_end. Hooks: `on_output(state)` at every output time,
+    `on_checkpoint(state, dt_next)` when a checkpoint is due, `on_progress(state, dt, frac)`.
+
+    `resume` (a checkpoint's book) continues a run where it stopped, bit for bit.
+    """
+
+    def __init__(
+        self,
+        case: dict,
+        state: State,
+        on_output,
+        max_steps: int | None = None,
+        on_checkpoint=None,
+        on_progress=None,
+        resume: dict | None = None,
+    ):
         self.case = case
         self.state = state
         self.stats = Stats()
         self.evaluate = Evaluator(case, self.stats)
         self.on_output = on_output
-        self.max_steps = min(max_steps or case["solver"]["max_steps"], case["solver"]["max_steps"])
+        self.on_checkpoint = on_checkpoint or (lambda state, dt: None)
+        self.on_progress = on_progress or (lambda state, dt, frac: None)
+        cap = case["solver"]["max_steps"]
+        self.max_steps = min(max_steps, cap) if max_steps else cap
         self.status = "running"
         self.reason = ""
         self.bad_ids: list[int] = []
+        self.stop_requested = False
+        self.resume = resume
+        self.dt_first = None
+        self.next_checkpoint = case["output"]["checkpoint_every"]
+        if resume is not None:
+            self.stats = Stats(**resume["stats"])
+            self.evaluate.stats = self.stats
+            self.dt_first = resume["dt_first"]
+            self.next_checkpoint = resume["next_checkpoint"]
+
+    def book(self, dt_next: float) -> dict:
+        """What a checkpoint must hold, beyond the state, to continue this run exactly."""
+        st = self.stats
+        return {
+            "dt_next": dt_next,
+            "dt_first": self.dt_first,
+            "next_checkpoint": self.next_checkpoint,
+            "stats": {k: getattr(st, k) for k in Stats.__dataclass_fields__},
+        }
 
     def account(self, info: dict, dt: float) -> None:
         s = self.stats
@@ -152,62 +200,105 @@ class Run:
         s.neighbours_sum += info["mean_neighbours"]
         s.iterations_max = max(s.iterations_max, info["iterations"])
         s.iterations_sum += info["iterations"]
-        if (
-            info["iterations"] >= self.evaluate.params["max_iterations"]
-            and info["change"] > (self.evaluate.params["tolerance"])
-        ):
-            s.non_converged_steps += 1
         s.dt_min = min(s.dt_min, dt)
         s.dt_max = max(s.dt_max, dt)
+
+    def check_state(self, info: dict) -> None:
+        """Failure detection after every step; raises Failure."""
+        state = self.state
+        bad = first_bad(state)
+        if bad is not None:
+            raise Failure(bad[0], bad[1])
+        collapsed = state.h < H_COLLAPSE * state.h_initial
+        if collapsed.any():
+            raise Failure(
+                f"h collapsed below {H_COLLAPSE:g} of its initial value", state.ids[collapsed]
+            )
+        params = self.evaluate.params
+        if info["iterations"] >= params["max_iterations"] and info["change"] > params["tolerance"]:
+            self.stats.non_converged_steps += 1
+            raise Failure(
+                f"fvsph rho/h iteration did not converge: relative change {info['change']:.3g} "
+                f"after {info['iterations']} iterations (solver.fvsph.tolerance "
+                f"{params['tolerance']:g})",
+                [state.ids[info["worst"]]],
+            )
+
+    def check_dt(self, dt_next: float) -> None:
+        state = self.state
+        floor = self.case["solver"]["dt_min"] or DT_FLOOR * self.dt_first
+        if dt_next < floor:
+            _, arg = next_dt(state, self.case)
+            raise Failure(
+                f"time step {dt_next:.3g} s fell below the floor {floor:.3g} s", [state.ids[arg]]
+            )
+
+    def start(self) -> tuple[float, list[float]]:
+        """Rates, dt and remaining output times at the start (fresh or resumed)."""
+        state = self.state
+        times = [t for t in output_times(self.case) if t > state.t * (1 + 1e-12)]
+        if self.resume is not None:
+            return self.resume["dt_next"], times
+        self.evaluate(state)
+        self.on_output(state)
+        dt, _ = next_dt(state, self.case)
+        self.dt_first = dt
+        return dt, times
+
+    def checkpoint_due(self, wall_since: float) -> bool:
+        ck_wall = self.case["output"]["checkpoint_wall"]
+        if self.state.t >= self.next_checkpoint * (1 - 1e-12):
+            every = self.case["output"]["checkpoint_every"]
+            while self.next_checkpoint <= self.state.t * (1 + 1e-12):
+                self.next_checkpoint += every
+            return True
+        return ck_wall > 0 and wall_since >= ck_wall
 
     def run(self) -> str:
         state = self.state
         t_end = self.case["solver"]["t_end"]
-        times = [t for t in output_times(self.case) if t > state.t * (1 + 1e-12)]
-        info = self.evaluate(state)
-        if state.step == 0:
-            self.stats.neighbours_sum += 0.0
+        dt, times = self.start()
+        last_ck = time.perf_counter()
+        checkpointed_step = -1
+        try:
+            while times:
+                if state.step >= self.max_steps:
+                    self.status, self.reason = "stopped", f"reached max_steps = {self.max_steps}"
+                    break
+                if self.stop_requested:
+                    self.status, self.reason = "interrupted", "interrupted by a signal"
+                    break
+                t_next = times[0]
+                step_dt = min(dt, t_next - state.t)
+                info = leapfrog_step(state, step_dt, self.evaluate)
+                self.account(info, step_dt)
+                self.check_state(info)
+                if t_next - state.t <= 1e-9 * t_end:
+                    state.t = t_next  # land exactly on the output time
+                    times.pop(0)
+                    state.update_eos()
+                    self.on_output(state)
+                dt, _ = next_dt(state, self.case)
+                self.check_dt(dt)
+                if self.checkpoint_due(time.perf_counter() - last_ck):
+                    self.on_checkpoint(state, dt)
+                    last_ck = time.perf_counter()
+                    checkpointed_step = state.step
+                self.on_progress(state, dt, state.t / t_end)
+            else:
+                self.status, self.reason = "done", "reached t_end"
+        except Failure as fail:
+            self.status = "failed"
+            self.reason = f"{fail.reason} at t = {state.t:.6g} s, step {state.step}"
+            self.bad_ids = fail.ids
+            state.update_eos()
             self.on_output(state)
-        dt, _ = next_dt(state, self.case)
-        wall0 = time.perf_counter()
-        last_report = wall0
-        while times:
-            if state.step >= self.max_steps:
-                self.status, self.reason = "stopped", f"reached max_steps = {self.max_steps}"
-                break
-            t_next = times[0]
-            step_dt = min(dt, t_next - state.t)
-            info = leapfrog_step(state, step_dt, self.evaluate)
-            self.account(info, step_dt)
-            bad = first_bad(state)
-            if bad is not None:
-                self.status = "failed"
-                self.reason = f"{bad[0]} at t = {state.t:.6g} s, step {state.step}"
-                self.bad_ids = [int(i) for i in bad[1][:20]]
-                break
-            if t_next - state.t <= 1e-9 * t_end:
-                state.t = t_next  # land exactly on the output time
-                times.pop(0)
-                state.update_eos()
-                self.on_output(state)
-            dt, _ = next_dt(state, self.case)
-            now = time.perf_counter()
-            if now - last_report > 5.0:
-                last_report = now
-                frac = state.t / t_end
-                eta = (now - wall0) * (1 - frac) / max(frac, 1e-12)
-                log.info(
-                    "t = %.4g s (%.1f%%)  step %d  dt = %.3g s  N = %d  ETA %.0f s",
-                    state.t,
-                    100 * frac,
-                    state.step,
-                    dt,
-                    state.n,
-                    eta,
-                )
-        else:
-            self.status, self.reason = "done", "reached t_end"
+            return self.status
         if self.status != "done":
             state.update_eos()
+        # a checkpoint at every stop: done (nothing lost), stopped or interrupted (to resume)
+        if checkpointed_step != state.step:
+            self.on_checkpoint(state, dt)
+        if self.status == "stopped":
             self.on_output(state)
         return self.status

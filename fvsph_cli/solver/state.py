@@ -26,11 +26,13 @@ class State:
     ramp_time: np.ndarray  # s, burn-fraction ramp duration
     material: np.ndarray  # int64 row of the material table
     ids: np.ndarray  # int64, stable particle ids
+    body: np.ndarray  # int64, index of the [[bodies]] entry each particle came from
     spacing: np.ndarray  # m, initial lattice spacing of each particle
     material_table: np.ndarray  # (n_materials, N_COLS)
     material_names: list[str]
     rho0: np.ndarray = field(default=None)  # kg/m^3, initial density
     rho_cj: np.ndarray = field(default=None)  # kg/m^3, JWL CJ density of the material (0 inert)
+    h_initial: np.ndarray = field(default=None)  # m, for detecting a collapsing h
     p: np.ndarray = field(default=None)
     cs: np.ndarray = field(default=None)
     f: np.ndarray = field(default=None)  # fvsph correction factor (1 for standard)
@@ -89,11 +91,10 @@ def build_state(case: dict) -> State:
     dim = case["domain"]["dimension"]
     names = list(case["materials"])
     table = np.array([material_row(case["materials"][nm]) for nm in names])
-    parts = {k: [] for k in ("x", "v", "rho", "u", "m", "mat", "spacing")}
-    for body in case["bodies"]:
+    parts = {k: [] for k in ("x", "v", "rho", "u", "m", "mat", "spacing", "body")}
+    for k_body, body in enumerate(case["bodies"]):
         pts, spacing = fill_body(body, dim)
         n = pts.shape[0]
-        mat = case["materials"][body["material"]]
         vel = np.zeros((n, 3))
         vel[:, :dim] = body["v"]
         parts["x"].append(pts)
@@ -103,7 +104,7 @@ def build_state(case: dict) -> State:
         parts["m"].append(np.full(n, body["rho"] * spacing**dim))
         parts["mat"].append(np.full(n, names.index(body["material"]), np.int64))
         parts["spacing"].append(np.full(n, spacing))
-        del mat
+        parts["body"].append(np.full(n, k_body, np.int64))
     x = np.concatenate(parts["x"])
     n = x.shape[0]
     material = np.concatenate(parts["mat"])
@@ -125,6 +126,7 @@ def build_state(case: dict) -> State:
         ramp_time=case["burn"]["ramp"] * spacing / det_speed,
         material=material,
         ids=np.arange(n, dtype=np.int64),
+        body=np.concatenate(parts["body"]),
         spacing=spacing,
         material_table=table,
         material_names=names,
@@ -133,6 +135,7 @@ def build_state(case: dict) -> State:
         setattr(state, name, np.zeros(n))
     state.f = np.ones(n)
     state.rho0 = state.rho.copy()
+    state.h_initial = state.h.copy()
     cj_rho = [_cj_density(case["materials"][nm]) for nm in names]
     state.rho_cj = np.array(cj_rho)[material]
     state.acc = np.zeros((n, 3))

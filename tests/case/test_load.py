@@ -116,7 +116,13 @@ def test_sample_resolves_with_defaults():
     assert solver["kernel"] == "cubic_spline"
     assert solver["max_steps"] == 10_000_000
     assert solver["fvsph"] == {"form": "consistent", "tolerance": 1e-8, "max_iterations": 100}
-    assert case["output"] == {"every": 1e-6, "times": [], "formats": ["hdf5"]}
+    assert case["output"] == {
+        "every": 1e-6,
+        "times": [],
+        "formats": ["hdf5"],
+        "checkpoint_every": 14e-6 / 5,
+        "checkpoint_wall": 600.0,
+    }
 
 
 def test_round_trip(sample):
@@ -206,7 +212,12 @@ def test_plane_detonator_normal(sample):
 def test_output_times(sample):
     sample["output"] = {"times": [1e-6, 2e-6, 14e-6], "formats": ["xdmf", "vtu"]}
     case = _load(sample)
-    assert case["output"] == {"times": [1e-6, 2e-6, 14e-6], "formats": ["xdmf", "vtu"]}
+    assert case["output"] == {
+        "times": [1e-6, 2e-6, 14e-6],
+        "formats": ["xdmf", "vtu"],
+        "checkpoint_every": 14e-6 / 5,
+        "checkpoint_wall": 600.0,
+    }
     assert loads_case(dump_case(case)) == case
 
 
@@ -292,7 +303,12 @@ def test_override_list_element_and_list():
 
 def test_override_times_replaces_every():
     output = loads_case(SAMPLE, ["output.times=[1e-6, 5e-6]"])["output"]
-    assert output == {"times": [1e-6, 5e-6], "formats": ["hdf5"]}
+    assert output == {
+        "times": [1e-6, 5e-6],
+        "formats": ["hdf5"],
+        "checkpoint_every": 14e-6 / 5,
+        "checkpoint_wall": 600.0,
+    }
 
 
 def test_override_unknown_key_is_rejected():

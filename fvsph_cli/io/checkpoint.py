@@ -1,0 +1,75 @@
+"""Restart checkpoints: OUTDIR/checkpoint.h5 holds everything needed to continue bit for bit.
+
+Stored: every array of the state (the evolved x, v, rho, u, h; the rates the next leapfrog
+step starts from; burn state; p, cs and mu_max, which set the next time step), time, step, the
+next dt, the run's bookkeeping (snapshots written, their maxima, the ParaView index entries,
+statistics), the resolved case text and the code version. Written to a temporary file and
+moved into place with os.replace; the previous checkpoint is kept as checkpoint.prev.h5.
+"""
+
+import json
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from fvsph_cli import __version__
+
+CHECKPOINT = "checkpoint.h5"
+PREVIOUS = "checkpoint.prev.h5"
+STATE_ARRAYS = (
+    "x", "v", "rho", "u", "h", "m", "lam", "t_light", "ramp_time", "material", "ids", "body",
+    "spacing", "rho0", "rho_cj", "h_initial", "p", "cs", "f", "acc", "drho", "du", "dh", "mu_max",
+)  # fmt: skip
+
+
+class CheckpointError(Exception):
+    """A checkpoint that cannot be used (missing, unreadable, or from another case)."""
+
+
+def write_checkpoint(outdir: Path, state, book: dict) -> Path:
+    """Write the state and the run's bookkeeping `book` (JSON-serialisable) atomically."""
+    outdir = Path(outdir)
+    path = outdir / CHECKPOINT
+    tmp = outdir / (CHECKPOINT + ".tmp")
+    with h5py.File(tmp, "w") as f:
+        g = f.create_group("state")
+        for name in STATE_ARRAYS:
+            g.create_dataset(name, data=getattr(state, name))
+        f.attrs["t"] = state.t
+        f.attrs["step"] = state.step
+        f.attrs["dimension"] = state.dim
+        f.attrs["n_particles"] = state.n
+        f.attrs["version"] = __version__
+        f.attrs["book"] = json.dumps(book)
+    if path.exists():
+        os.replace(path, outdir / PREVIOUS)
+    os.replace(tmp, path)
+    return path
+
+
+def read_checkpoint(outdir: Path) -> tuple[dict[str, np.ndarray], dict]:
+    """(state arrays, attributes with the decoded book) of OUTDIR/checkpoint.h5."""
+    path = Path(outdir) / CHECKPOINT
+    if not path.exists():
+        raise CheckpointError(f"{path}: no checkpoint to resume from")
+    try:
+        with h5py.File(path, "r") as f:
+            arrays = {name: f["state"][name][...] for name in STATE_ARRAYS}
+            attrs = {k: f.attrs[k] for k in f.attrs}
+    except (OSError, KeyError) as exc:
+        raise CheckpointError(f"{path}: unreadable checkpoint ({exc})") from exc
+    attrs["book"] = json.loads(attrs["book"])
+    for key in ("version", "book"):
+        if isinstance(attrs.get(key), bytes):
+            attrs[key] = attrs[key].decode()
+    return arrays, attrs
+
+
+def restore_state(state, arrays: dict, attrs: dict) -> None:
+    """Overwrite a freshly built state with the checkpoint's arrays, time and step."""
+    for name in STATE_ARRAYS:
+        setattr(state, name, arrays[name].copy())
+    state.t = float(attrs["t"])
+    state.step = int(attrs["step"])

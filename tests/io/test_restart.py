@@ -1,0 +1,143 @@
+"""Checkpoints and resume: an interrupted (SIGINT) or killed (SIGKILL) run, resumed, ends
+bit-identical to an uninterrupted one; a checkpoint from another case is refused."""
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+CASES = Path(__file__).resolve().parents[2] / "cases"
+# 1008 particles: about 6000 steps, long enough to be stopped between checkpoints
+SLAB = [str(CASES / "tnt_slab_1d.toml"), "--set", "bodies.0.particles=1008",
+        "--set", "output.checkpoint_every=2e-6", "-q"]  # fmt: skip
+
+
+def fvsph(*args, **kw):
+    return subprocess.Popen(
+        [sys.executable, "-m", "fvsph_cli.cli", *map(str, args)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        **kw,
+    )
+
+
+def finish(proc, timeout=300):
+    out, err = proc.communicate(timeout=timeout)
+    return proc.returncode, out + err
+
+
+def wait_for(path: Path, proc, timeout=120.0):
+    t0 = time.monotonic()
+    while not path.exists():
+        assert proc.poll() is None, "the run ended before its first checkpoint"
+        assert time.monotonic() - t0 < timeout
+        time.sleep(0.01)
+
+
+def snapshots_equal(a: Path, b: Path) -> None:
+    with h5py.File(a) as fa, h5py.File(b) as fb:
+        assert fa.attrs["step"] == fb.attrs["step"]
+        assert fa.attrs["time"] == fb.attrs["time"]
+        for name in fa["particles"]:
+            assert np.array_equal(fa["particles"][name][...], fb["particles"][name][...]), name
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ref") / "run"
+    rc, log = finish(fvsph("run", *SLAB, "-o", out))
+    assert rc == 0, log
+    return out
+
+
+@pytest.mark.parametrize(
+    "sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], ids=["SIGINT", "SIGTERM", "SIGKILL"]
+)
+def test_stopped_run_resumes_bit_identical(reference, tmp_path, sig):
+    out = tmp_path / "run"
+    proc = fvsph("run", *SLAB, "-o", out)
+    wait_for(out / "checkpoint.h5", proc)
+    proc.send_signal(sig)
+    rc, log = finish(proc)
+    if sig == signal.SIGKILL:
+        assert rc == -signal.SIGKILL
+    else:
+        assert rc == 130, log
+        assert "fvsph resume" in log
+        summary = (out / "summary.json").read_text()
+        assert '"status": "interrupted"' in summary
+    # every file already written stays readable
+    for snap in (out / "snapshots").glob("*.h5"):
+        with h5py.File(snap) as f:
+            assert "particles" in f
+    rc, log = finish(fvsph("resume", out, "-q"))
+    assert rc == 0, log
+    final = sorted((reference / "snapshots").glob("*.h5"))[-1]
+    snapshots_equal(final, out / "snapshots" / final.name)
+    assert '"status": "done"' in (out / "summary.json").read_text()
+
+
+def test_resume_refuses_a_checkpoint_from_another_case(reference, tmp_path):
+    other = tmp_path / "other"
+    rc, log = finish(
+        fvsph("run", CASES / "tnt_slab_1d.toml", "-o", other, "-q", "--set", "solver.t_end=2e-6")
+    )
+    assert rc == 0, log
+    victim = tmp_path / "victim"
+    shutil.copytree(reference, victim)
+    shutil.copy(other / "checkpoint.h5", victim / "checkpoint.h5")
+    before = {p: p.stat().st_mtime_ns for p in victim.rglob("*")}
+    rc, log = finish(fvsph("resume", victim))
+    assert rc == 2
+    assert "mismatch" in log and "checkpoint" in log
+    assert "Traceback" not in log
+    assert {p: p.stat().st_mtime_ns for p in victim.rglob("*")} == before  # nothing touched
+
+
+def test_resume_without_a_checkpoint_is_bad_input(tmp_path):
+    (tmp_path / "case.toml").write_text((CASES / "sod_1d.toml").read_text())
+    rc, log = finish(fvsph("resume", tmp_path))
+    assert rc == 2 and "no checkpoint" in log
+
+
+def test_previous_checkpoint_is_kept(reference):
+    assert (reference / "checkpoint.h5").exists()
+    assert (reference / "checkpoint.prev.h5").exists()
+    with (
+        h5py.File(reference / "checkpoint.h5") as a,
+        h5py.File(reference / "checkpoint.prev.h5") as b,
+    ):
+        assert a.attrs["t"] > b.attrs["t"]
+
+
+def test_same_answer_on_one_and_two_threads(tmp_path):
+    outs = []
+    for n in (1, 2):
+        out = tmp_path / f"t{n}"
+        env = dict(os.environ, NUMBA_NUM_THREADS="2")
+        rc, log = finish(
+            fvsph(
+                "run",
+                CASES / "tnt_slab_1d.toml",
+                "-o",
+                out,
+                "-q",
+                "--threads",
+                n,
+                "--set",
+                "bodies.0.particles=252",
+                env=env,
+            )
+        )
+        assert rc == 0, log
+        outs.append(out)
+    last = sorted((outs[0] / "snapshots").glob("*.h5"))[-1].name
+    snapshots_equal(outs[0] / "snapshots" / last, outs[1] / "snapshots" / last)

@@ -1,0 +1,42 @@
+"""Failure detection: the run stops with exit 1, a final snapshot and a summary that says why,
+when, and which particles."""
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from fvsph_cli.analysis.runs import load_run
+from fvsph_cli.cli import main
+
+CASES = Path(__file__).resolve().parents[2] / "cases"
+INVISCID = ["solver.cfl=2.0", "solver.viscosity.alpha=0.0", "solver.viscosity.beta=0.0",
+            "solver.heat.g1=0.0", "solver.heat.g2=0.0"]  # fmt: skip
+LITERAL_CAPPED = ['solver.fvsph.form="literal"', "solver.fvsph.max_iterations=2",
+                  "solver.fvsph.tolerance=1e-12"]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "overrides, reason",
+    [
+        (INVISCID, "non-positive rho"),
+        (["solver.dt_min=1.0"], "fell below the floor"),
+        (LITERAL_CAPPED, "iteration did not converge"),
+    ],
+    ids=["blow-up", "dt-floor", "fvsph-iteration"],
+)
+def test_failed_run_says_why(tmp_path, overrides, reason):
+    out = tmp_path / "out"
+    args = ["run", str(CASES / "sod_1d.toml"), "-o", str(out), "-q"]
+    for o in overrides:
+        args += ["--set", o]
+    res = CliRunner().invoke(main, args)
+    assert res.exit_code == 1, res.output
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "failed"
+    assert reason in summary["reason"]
+    assert "at t = " in summary["reason"] and "step" in summary["reason"]
+    assert summary["bad_particle_ids"]
+    _, snaps = load_run(out)
+    assert snaps[-1]["step"] == summary["steps"]  # the failing state is written
