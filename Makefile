@@ -28,8 +28,10 @@ format:  ## ruff format in place
 	$(VENV)/bin/ruff format .
 	$(VENV)/bin/ruff check --fix .
 
-validation:  ## regenerate docs/data and docs/figures of docs/validation.md (a few minutes)
+validation:  ## regenerate docs/data and docs/figures of the validation docs (about 30 minutes)
 	$(PY) docs/scripts/validate_slab.py --long
+	$(PY) docs/scripts/shaped_charge.py
+	$(PY) docs/scripts/sedov.py
 
 docs:  ## regenerate docs/case-reference.md from the schema
 	$(PY) -m fvsph_cli.case.schema > docs/case-reference.md

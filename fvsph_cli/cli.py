@@ -111,6 +111,15 @@ def resume(outdir, threads, max_steps, quiet, verbose) -> None:
     _exit_for(summary, Path(outdir))
 
 
+def _times(text: str | None) -> list[float] | None:
+    if not text:
+        return None
+    try:
+        return [float(t) for t in text.split(",")]
+    except ValueError:
+        _fail_input(f"--times: expected comma-separated times in seconds; got {text!r}")
+
+
 def _verbosity(quiet: bool, verbose: bool) -> int:
     return -1 if quiet else int(verbose)
 
@@ -188,7 +197,12 @@ def info(outdir) -> None:
     show_default=True,
     help="With --render: which snapshot (0 = first, -1 = last).",
 )
-def plot(outdirs, output, render_field, snapshot) -> None:
+@click.option(
+    "--times",
+    metavar="T1,T2,...",
+    help="2D/3D cut planes: the output times to show (s); default the last two.",
+)
+def plot(outdirs, output, render_field, snapshot, times) -> None:
     """Draw the profiles of each run (the seed's Fig. 2 for a 1D slab) to PNG."""
     from fvsph_cli.analysis.plot import plot_run
 
@@ -202,7 +216,7 @@ def plot(outdirs, output, render_field, snapshot) -> None:
                 png = Path(output) if output else Path(outdir) / f"render_{render_field}.png"
                 png = render_snapshot(Path(outdir), png, render_field, snapshot)
             else:
-                png = plot_run(Path(outdir), Path(output) if output else None)
+                png = plot_run(Path(outdir), Path(output) if output else None, _times(times))
         except (FileNotFoundError, ValueError, IndexError) as exc:
             _fail_input(str(exc))
         click.echo(str(png))

@@ -69,10 +69,11 @@ def _cell_range(x, i, a, dim, lo, cell_size, ncell, span):
 
 
 @njit(cache=True)
-def _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, write_at):
+def _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, cross, write_at, n_real):
     """Count, or store from out[write_at], the j != i with r_ij < 2 h_i (i's own support).
 
-    The cells scanned reach 2 h_i, however large h_i is against the cell size.
+    When storing, cross[k] = 1 marks a real j whose own support does not reach i (r >= 2 h_j):
+    j needs i added to its list. The cells scanned reach 2 h_i, however large h_i is.
     """
     # cell ranges per axis (unused axes have one cell); scalars, no allocation per particle
     span = SUPPORT * h[i] / cell_size
@@ -96,17 +97,10 @@ def _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, write_at
                     if r2 < rad2:
                         if write_at >= 0:
                             out[write_at + count] = j
+                            far = j < n_real and r2 >= (SUPPORT * h[j]) ** 2
+                            cross[write_at + count] = 1 if far else 0
                         count += 1
     return count
-
-
-@njit(cache=True)
-def _dist2(x, i, j, dim):
-    r2 = 0.0
-    for a in range(dim):
-        d = x[i, a] - x[j, a]
-        r2 += d * d
-    return r2
 
 
 @njit(cache=True, parallel=True)
@@ -116,27 +110,32 @@ def find_neighbors(x, h, n_real, n_all, dim):
     Each particle gathers the particles inside its own support 2 h_i on a grid of cells sized
     by the median h (so that a few large-h particles do not make every search visit far too
     many candidates); the pair set within 2 max(h_i, h_j) is then the union of i's gather and
-    of the j whose gather holds i, added in a serial pass so the lists are deterministic.
+    of the j whose gather holds i (flagged during the gather, added in a serial pass so that
+    the lists are deterministic whatever the thread count).
     """
     cell_size = SUPPORT * np.median(h[:n_all])
     lo, ncell, cell_size = _grid(x, n_all, dim, cell_size)
     cell_start, order = _bin(x, n_all, dim, lo, ncell, cell_size)
     dummy = np.empty(0, dtype=np.int64)
+    no_flags = np.empty(0, dtype=np.uint8)
     g_count = np.zeros(n_all, dtype=np.int64)
     for i in prange(n_all):
-        g_count[i] = _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, dummy, -1)
+        g_count[i] = _gather(
+            i, x, h, dim, lo, ncell, cell_size, cell_start, order, dummy, no_flags, -1, n_real
+        )
     g_start = np.zeros(n_all + 1, dtype=np.int64)
     g_start[1:] = np.cumsum(g_count)
     g_idx = np.empty(g_start[n_all], dtype=np.int64)
+    cross = np.empty(g_start[n_all], dtype=np.uint8)
     for i in prange(n_all):
-        _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, g_idx, g_start[i])
-    # pairs that only j's support covers: i is in j's gather but j is not in i's
+        _gather(
+            i, x, h, dim, lo, ncell, cell_size, cell_start, order, g_idx, cross, g_start[i], n_real
+        )
+    # pairs that only j's support covers: j is in i's gather (flagged) but i is not in j's
     extra = np.zeros(n_real, dtype=np.int64)
-    for j in range(n_all):
-        for k in range(g_start[j], g_start[j + 1]):
-            i = g_idx[k]
-            if i < n_real and _dist2(x, i, j, dim) >= (SUPPORT * h[i]) ** 2:
-                extra[i] += 1
+    for k in range(g_start[n_all]):
+        if cross[k]:
+            extra[g_idx[k]] += 1
     start = np.zeros(n_real + 1, dtype=np.int64)
     start[1:] = np.cumsum(g_count[:n_real] + extra)
     idx = np.empty(start[n_real], dtype=np.int64)
@@ -145,12 +144,12 @@ def find_neighbors(x, h, n_real, n_all, dim):
         n_own = g_count[i]
         idx[start[i] : start[i] + n_own] = g_idx[g_start[i] : g_start[i] + n_own]
         fill[i] = start[i] + n_own
-    for j in range(n_all):
-        for k in range(g_start[j], g_start[j + 1]):
-            i = g_idx[k]
-            if i < n_real and _dist2(x, i, j, dim) >= (SUPPORT * h[i]) ** 2:
-                idx[fill[i]] = j
-                fill[i] += 1
+    for i in range(n_all):
+        for k in range(g_start[i], g_start[i + 1]):
+            if cross[k]:
+                j = g_idx[k]
+                idx[fill[j]] = i
+                fill[j] += 1
     return start, idx
 
 

@@ -359,10 +359,10 @@ def _threads() -> int:
 
 def estimate(case: dict) -> dict:
     """Particle count, dimension and a cost estimate from one rate evaluation at t = 0."""
-    from fvsph_cli.solver.run import Evaluator, Stats, next_dt
+    from fvsph_cli.solver.run import Evaluator, next_dt
 
     state = prepare(case)
-    evaluator = Evaluator(case, Stats())
+    evaluator = Evaluator(case)
     info = evaluator(state)
     dt, _ = next_dt(state, case)
     steps = int(np.ceil(case["solver"]["t_end"] / dt))

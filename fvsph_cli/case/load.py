@@ -228,6 +228,7 @@ class _Validator:
             if table.tag not in raw:  # a misspelt tag is reported as an unknown key first
                 self.unknown(raw, table.all_names(), path, "")
             variant = self.variant(raw, table, path)
+            self.check_dims(table, variant, path)
         nodes = list(table.keys) + list(variant.keys if variant else ())
         where = f" for {table.tag} = {variant.name!r}" if variant else ""
         self.unknown(raw, [n.name for n in nodes], path, where)
@@ -249,13 +250,16 @@ class _Validator:
             self.fail(path + (table.tag,), "missing required key", None, tag.allowed())
         return table.variant(self.key(raw[table.tag], tag, path + (table.tag,)))
 
-    def check_variant(self, out: dict, table: Table, variant: schema.Variant, path: KeyPath):
+    def check_dims(self, table: Table, variant: schema.Variant, path: KeyPath) -> None:
+        """Before its keys: a variant used outside its dimensions (e.g. a circle in 3D)."""
         if self.dimension not in variant.dims:
             fits = [v.name for v in table.variants if self.dimension in v.dims]
             dims = ", ".join(str(d) for d in variant.dims)
             problem = f"needs domain.dimension in {{{dims}}}, but domain.dimension = "
             allowed = ", ".join(repr(n) for n in fits) or "none yet for this dimension"
             self.fail(path + (table.tag,), problem + str(self.dimension), variant.name, allowed)
+
+    def check_variant(self, out: dict, table: Table, variant: schema.Variant, path: KeyPath):
         for a, b in variant.increasing:
             lo, hi = _as_list(out[a]), _as_list(out[b])
             if not all(x < y for x, y in zip(lo, hi, strict=True)):
@@ -395,7 +399,17 @@ def _resolve_count(v: _Validator, body: dict, path: KeyPath) -> None:
         allowed = "particles (int >= 1) or spacing (float > 0)"
         v.fail(path, "give particles or spacing", None, allowed)
     dim = v.dimension
-    size = _shape_size(body["shape"])
+    if dim == 1 and body["lattice"] != "cubic":
+        v.fail(path + ("lattice",), "needs domain.dimension >= 2", body["lattice"], "'cubic'")
+    symmetry = v.root["domain"]["symmetry"]
+    size = _net_size(body, dim, symmetry)
+    if size <= 0.0:
+        if symmetry and _net_size(body, dim, ()) > 0.0:
+            axes = ", ".join(f"{a} >= 0" for a in symmetry)
+            problem = f"lies outside the modelled part: domain.symmetry keeps only {axes}"
+            v.fail(path + ("shape",), problem, None, f"a shape with volume where {axes}")
+        problem = "removes the whole shape: the body has no volume left"
+        v.fail(path + ("subtract",), problem, None, "holes that leave part of the shape")
     if "spacing" in body:
         count = max(1, round(size / body["spacing"] ** dim))
         if body.setdefault("particles", count) != count:
@@ -407,11 +421,24 @@ def _resolve_count(v: _Validator, body: dict, path: KeyPath) -> None:
         body["spacing"] = ratio if dim == 1 else ratio ** (1.0 / dim)
 
 
-def _shape_size(shape: dict) -> float:
-    measure = schema.SHAPE.variant(shape["kind"]).measure
-    if measure is None:
-        raise NotImplementedError(f"shape kind {shape['kind']!r} has no measure in the schema")
-    return measure(shape)
+def _net_size(body: dict, dim: int, symmetry: list[str]) -> float:
+    """The body's net length / area / volume: its shape less what subtract removes, on the
+    side >= 0 of each domain.symmetry plane (the part that is modelled)."""
+    from fvsph_cli.geometry import net_volume
+
+    return net_volume(body, dim, symmetry)
+
+
+def _finish_shape(v: _Validator, shape: dict, path: KeyPath) -> dict:
+    """Shapes with an axis: it must be non-zero; the resolved case holds it normalised."""
+    if "axis" not in shape:
+        return shape
+    axis = shape["axis"]
+    norm = math.hypot(*axis)
+    if norm == 0.0:
+        v.fail(path + ("axis",), "must be non-zero", axis, "a non-zero vector")
+    shape["axis"] = axis if abs(norm - 1.0) <= 1e-12 else [x / norm for x in axis]
+    return shape
 
 
 def _jwl_state(v: _Validator, body: dict, material: dict, path: KeyPath) -> None:
@@ -496,6 +523,8 @@ _PRE_HOOKS: dict[str, Hook] = {"materials.*": _expand_preset}
 
 _HOOKS: dict[str, Hook] = {
     "domain": _check_domain,
+    "bodies.*.shape": _finish_shape,
+    "bodies.*.subtract.*": _finish_shape,
     "bodies.*": _finish_body,
     "detonators.*": _finish_detonator,
     "detonators": _check_detonators,

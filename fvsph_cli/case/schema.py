@@ -292,8 +292,28 @@ MATERIALS = Map("materials", "Materials by name.", MATERIAL, required=True)
 # --------------------------------------------------------------------------- shapes
 
 
-def _segment_length(shape: dict) -> float:
-    return shape["x1"] - shape["x0"]
+def _measure(kind: str) -> Callable[[dict], float]:
+    """Length, area or volume of a `kind` shape (the analytic one of fvsph_cli.geometry)."""
+
+    def measure(shape: dict) -> float:
+        from fvsph_cli.geometry.shapes import measure
+
+        return measure({**shape, "kind": kind})
+
+    return measure
+
+
+_RADIUS = Key("radius", FLOAT, unit="m", bounds=_POSITIVE, doc="radius")
+_AXIS_NOTE = "; the resolved case holds it normalised"
+
+
+def _axial_keys(base: str, axis: str, length: str, radius: str) -> tuple[Key, ...]:
+    return (
+        Key("base", VECTOR, unit="m", doc=base),
+        Key("axis", VECTOR, doc=axis + ", non-zero" + _AXIS_NOTE),
+        Key("length", FLOAT, unit="m", bounds=_POSITIVE, doc=length),
+        Key("radius", FLOAT, unit="m", bounds=_POSITIVE, doc=radius),
+    )
 
 
 SHAPE_KINDS = (
@@ -306,7 +326,76 @@ SHAPE_KINDS = (
         ),
         dims=(1,),
         increasing=(("x0", "x1"),),
-        measure=_segment_length,
+        measure=_measure("segment"),
+    ),
+    Variant(
+        "rectangle",
+        "The axis-aligned rectangle lo <= x <= hi (componentwise).",
+        keys=(
+            Key("lo", VECTOR, unit="m", doc="lower corner"),
+            Key("hi", VECTOR, unit="m", doc="upper corner, > lo in every component"),
+        ),
+        dims=(2,),
+        increasing=(("lo", "hi"),),
+        measure=_measure("rectangle"),
+    ),
+    Variant(
+        "box",
+        "The axis-aligned box lo <= x <= hi (componentwise).",
+        keys=(
+            Key("lo", VECTOR, unit="m", doc="lower corner"),
+            Key("hi", VECTOR, unit="m", doc="upper corner, > lo in every component"),
+        ),
+        dims=(3,),
+        increasing=(("lo", "hi"),),
+        measure=_measure("box"),
+    ),
+    Variant(
+        "circle",
+        "The disc |x - center| <= radius.",
+        keys=(Key("center", VECTOR, unit="m", doc="centre"), _RADIUS),
+        dims=(2,),
+        measure=_measure("circle"),
+    ),
+    Variant(
+        "sphere",
+        "The ball |x - center| <= radius.",
+        keys=(Key("center", VECTOR, unit="m", doc="centre"), _RADIUS),
+        dims=(3,),
+        measure=_measure("sphere"),
+    ),
+    Variant(
+        "cylinder",
+        "A right circular cylinder: the points within radius of the axis segment from base to "
+        "base + length * axis. In 2D the strip of half-width radius along that segment "
+        "(a rectangle given by its axis). Area 2 radius length (2D), volume pi radius^2 "
+        "length (3D).",
+        keys=_axial_keys(
+            "centre of one end face",
+            "direction of the axis, from the base into the cylinder",
+            "length along the axis",
+            "radius (2D: half-width)",
+        ),
+        dims=(2, 3),
+        measure=_measure("cylinder"),
+    ),
+    Variant(
+        "cone",
+        "A right circular cone with its base disc (radius, centred on base, normal to axis) "
+        "and its apex at base + length * axis; a point at distance t from the base along the "
+        "axis is inside when its distance from the axis is < radius (1 - t / length). In 2D "
+        "the triangle that is the cone's axial section (base 2 radius wide). The half-angle "
+        "at the apex is atan(radius / length). Area radius length (2D), volume pi radius^2 "
+        "length / 3 (3D). E.g. the shaped-charge cavity: base = [0, 0, 0], axis = [0, 0, 1], "
+        "length = 0.1, radius = 0.1 tan(21.8 deg) = 0.04 (apex angle 43.6 deg).",
+        keys=_axial_keys(
+            "centre of the base disc (2D: of the base segment)",
+            "direction of the axis, from the base towards the apex",
+            "distance from the base to the apex",
+            "radius of the base (2D: half-width of the base)",
+        ),
+        dims=(2, 3),
+        measure=_measure("cone"),
     ),
 )
 
@@ -317,7 +406,14 @@ SHAPE = Table(
     required=True,
     tag="kind",
     variants=SHAPE_KINDS,
-    notes=("A kind may be used only in the dimensions it is defined for.",),
+    notes=(
+        "A kind may be used only in the dimensions it is defined for; its vectors (lo, hi, "
+        "center, base, axis) have domain.dimension components.",
+        "Degenerate shapes are errors: a zero axis, radius or length <= 0, hi <= lo in a "
+        "component.",
+        "A point exactly on a shape's boundary may fall inside or outside (the lattice "
+        "rarely puts one there).",
+    ),
 )
 
 # --------------------------------------------------------------------------- bodies
@@ -334,15 +430,27 @@ BODY = Table(
             INT,
             Derived("round(size / spacing^dimension) when spacing is given"),
             bounds="[1, inf)",
-            doc="number of particles",
+            doc="number of particles of the modelled part of the body (after domain.symmetry "
+            "cuts it: a quarter charge has a quarter of the whole charge's); the fill comes "
+            "within a few per cent of it",
         ),
         Key(
             "spacing",
             FLOAT,
             Derived("(size / particles)^(1/dimension) when particles is given"),
             "m",
-            "particle spacing",
+            "particle spacing: the lattice has one point per spacing^dimension of volume",
             _POSITIVE,
+        ),
+        Key(
+            "lattice",
+            STR,
+            "cubic",
+            choices=("cubic", "hcp"),
+            doc="2D/3D particle lattice: 'cubic' (cell-centred on (k + 1/2) spacing, "
+            "mirror-symmetric about the origin planes) or 'hcp' (hexagonal close packed, 2D: "
+            "hexagonal; not mirror-symmetric); 1D: 'cubic' only (the segment is filled "
+            "exactly)",
         ),
         Key("rho", FLOAT, Derived("material rho0"), "kg/m^3", "initial density", _POSITIVE),
         Key(
@@ -367,8 +475,21 @@ BODY = Table(
     notes=(
         "Give exactly one of particles and spacing; the resolved case holds both. Both are "
         "accepted only when they agree (particles = round(size / spacing^dimension)), so a "
-        "resolved case loads again. size is the shape's length, area or volume (subtract is "
-        "not taken off); the geometry module decides the final particle set.",
+        "resolved case loads again. size is the net length, area or volume of the modelled "
+        "part of the body: the shape's, less what subtract removes from it, on the side >= 0 "
+        "of each domain.symmetry plane (analytic where each hole lies inside the shape and "
+        "the shapes are symmetric about the planes that cut them, else counted on a fine "
+        "sub-lattice, to about 1e-4). The 1D segment is filled exactly with "
+        "round(length / spacing) cell-centred points; 2D/3D bodies keep the points of a "
+        "lattice fixed in space (see lattice) inside the shape and outside every subtract "
+        "shape, within a few per cent of particles (flat faces off the lattice planes gain or "
+        "lose up to one layer). Each particle's mass is rho times net volume / count, "
+        "so the body's mass is exactly rho times its net volume.",
+        "With domain.symmetry, only the part of the body on the side x >= 0 of each listed "
+        "axis is filled (a quarter charge: symmetry = ['x', 'y']), with the lattice of the whole "
+        "body, so at the same spacing its particles are exactly the whole body's particles "
+        "there (a quarter charge with particles = 77264 / 4 = 19316 has the spacing of the "
+        "whole one with 77264). A body entirely on the negative side of a plane is an error.",
         "Explosive (jwl) bodies: p must be omitted (or 0); pressure follows from the EOS and "
         "the burn.",
         "Ideal-gas bodies: give p or u, not both (both are accepted only when they agree, "
@@ -411,6 +532,45 @@ DETONATORS = Array(
     "Detonators; required when a body is explosive, not allowed otherwise.",
     DETONATOR,
 )
+
+# --------------------------------------------------------------------------- deposits
+
+DEPOSIT = Table(
+    "deposit",
+    "Energy added to the particles' internal energy at t = 0 (e.g. a Sedov point blast).",
+    keys=(
+        Key(
+            "energy",
+            FLOAT,
+            unit="J",
+            bounds=_POSITIVE,
+            doc="energy given to the modelled particles (with k symmetry planes: the whole "
+            "problem's energy / 2^k)",
+        ),
+        Key("position", VECTOR, unit="m", doc="centre of the deposit"),
+        Key(
+            "radius",
+            FLOAT,
+            0.0,
+            "m",
+            "radius the energy is spread over; 0 = one kernel support (2 h0) of the particle "
+            "nearest to position",
+            _NONNEGATIVE,
+        ),
+    ),
+    notes=(
+        "Particle i within radius of position gets the share m_i W_i / sum_j m_j W_j of "
+        "energy, W_i = W(|x_i - position|, radius / 2) the cubic spline (support = radius), so "
+        "that sum_i m_i du_i = energy exactly; if no particle lies inside, the nearest gets "
+        "it all.",
+        "With domain.symmetry the modelled particles are 1/2^k of the whole problem (k "
+        "planes): they receive energy, so the whole (unfolded) problem holds 2^k * energy; "
+        "the weights include the mirror images of position. A Sedov octant with total blast "
+        "energy E sets energy = E / 8.",
+    ),
+)
+
+DEPOSITS = Array("deposits", "Energy deposits at t = 0; default none.", DEPOSIT)
 
 # --------------------------------------------------------------------------- burn, solver
 
@@ -568,6 +728,7 @@ ROOT = Table(
         MATERIALS,
         BODIES,
         DETONATORS,
+        DEPOSITS,
         BURN,
         SOLVER,
         OUTPUT,

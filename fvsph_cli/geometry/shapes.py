@@ -1,15 +1,77 @@
-"""Shapes that bodies are made of. 1D: segment. (2D/3D shapes arrive with the 3D work.)"""
+"""Shapes that bodies are made of: small pure numpy functions, one set per kind.
+
+Every kind has, in `SHAPES[kind]`:
+
+- ``contains(shape, pts)``: mask of the points (N, 3) inside (coordinates beyond the dimension
+  are ignored); boundaries are half-open: lower ends and faces in, upper ends and faces and
+  curved surfaces out (a point exactly on a boundary may so fall either way);
+- ``volume(shape, dim)``: the analytic length, area or volume;
+- ``bounds(shape, dim)``: the axis-aligned bounding box (lo, hi), arrays of `dim` floats;
+- ``symmetric(shape, axis)``: whether the mirror plane x_axis = 0 maps the shape onto itself.
+
+Kinds and keys (SI, m; vectors have `dimension` components):
+
+- segment (1D): ``x0 <= x < x1``;
+- rectangle (2D), box (3D): ``lo <= x < hi`` componentwise;
+- circle (2D), sphere (3D): ``|x - center| < radius``;
+- cylinder (2D, 3D): ``base`` (centre of one end face), unit ``axis`` pointing from the base
+  into the cylinder, ``length``, ``radius``; 0 <= t < length along the axis and distance from
+  the axis < radius. In 2D the strip of half-width radius (a rectangle given by its axis).
+- cone (2D, 3D): ``base`` (centre of the base disc), unit ``axis`` from the base towards the
+  apex, ``length`` (base to apex), ``radius`` (of the base); 0 <= t < length and distance from
+  the axis < radius (1 - t / length). In 2D the triangle that is the cone's axial section
+  (base 2 radius wide, apex at base + length axis).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
 
-def segment_contains(shape: dict, x: np.ndarray) -> np.ndarray:
-    """Points (N, 3) inside the segment x0 <= x < x1."""
-    return (x[:, 0] >= shape["x0"]) & (x[:, 0] < shape["x1"])
+def _vec(shape: dict, key: str) -> np.ndarray:
+    """A shape's vector as 3 floats, zero-padded beyond its dimension."""
+    out = np.zeros(3)
+    value = shape[key]
+    out[: len(value)] = value
+    return out
+
+
+def _unit(shape: dict) -> np.ndarray:
+    axis = _vec(shape, "axis")
+    return axis / np.linalg.norm(axis)
+
+
+def _same(a: float, b: float, scale: float) -> bool:
+    """Equal to within round-off of the shape's size."""
+    return abs(a - b) <= 1e-12 * scale
+
+
+# --------------------------------------------------------------------------- segment
+
+
+def segment_contains(shape: dict, pts: np.ndarray) -> np.ndarray:
+    return (pts[:, 0] >= shape["x0"]) & (pts[:, 0] < shape["x1"])
+
+
+def segment_volume(shape: dict, dim: int = 1) -> float:
+    return shape["x1"] - shape["x0"]
+
+
+def segment_bounds(shape: dict, dim: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    return np.array([shape["x0"]], float), np.array([shape["x1"]], float)
+
+
+def segment_symmetric(shape: dict, axis: int) -> bool:
+    scale = abs(shape["x0"]) + abs(shape["x1"])
+    return axis == 0 and _same(shape["x0"], -shape["x1"], scale)
 
 
 def segment_lattice(shape: dict, spacing: float) -> np.ndarray:
-    """Cell-centred points covering the segment at the given spacing, as (N, 3)."""
+    """The 1D fill: round(length / spacing) cell-centred points fitting the segment exactly."""
     length = shape["x1"] - shape["x0"]
     n = max(1, int(round(length / spacing)))
     dx = length / n
@@ -18,5 +80,181 @@ def segment_lattice(shape: dict, spacing: float) -> np.ndarray:
     return pts
 
 
-CONTAINS = {"segment": segment_contains}
-LATTICE = {"segment": segment_lattice}
+# --------------------------------------------------------------------------- rectangle, box
+
+
+def box_contains(shape: dict, pts: np.ndarray) -> np.ndarray:
+    lo, hi = np.asarray(shape["lo"], float), np.asarray(shape["hi"], float)
+    x = pts[:, : lo.size]
+    return np.all((x >= lo) & (x < hi), axis=1)
+
+
+def box_volume(shape: dict, dim: int) -> float:
+    return math.prod(b - a for a, b in zip(shape["lo"], shape["hi"], strict=True))
+
+
+def box_bounds(shape: dict, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    return np.asarray(shape["lo"], float), np.asarray(shape["hi"], float)
+
+
+def box_symmetric(shape: dict, axis: int) -> bool:
+    lo, hi = shape["lo"][axis], shape["hi"][axis]
+    return _same(lo, -hi, abs(lo) + abs(hi))
+
+
+# --------------------------------------------------------------------------- circle, sphere
+
+
+def ball_contains(shape: dict, pts: np.ndarray) -> np.ndarray:
+    center = np.asarray(shape["center"], float)
+    d = pts[:, : center.size] - center
+    return np.einsum("ij,ij->i", d, d) < shape["radius"] ** 2
+
+
+def ball_volume(shape: dict, dim: int) -> float:
+    r = shape["radius"]
+    return math.pi * r**2 if dim == 2 else 4.0 / 3.0 * math.pi * r**3
+
+
+def ball_bounds(shape: dict, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    center = np.asarray(shape["center"], float)
+    return center - shape["radius"], center + shape["radius"]
+
+
+def ball_symmetric(shape: dict, axis: int) -> bool:
+    return _same(shape["center"][axis], 0.0, shape["radius"])
+
+
+# --------------------------------------------------------------------------- cylinder, cone
+
+
+def _axial(shape: dict, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distance t along the axis from the base and squared distance from the axis."""
+    a = _unit(shape)
+    d = pts - _vec(shape, "base")
+    t = d @ a
+    radial2 = np.maximum(np.einsum("ij,ij->i", d, d) - t * t, 0.0)
+    return t, radial2
+
+
+def cylinder_contains(shape: dict, pts: np.ndarray) -> np.ndarray:
+    t, radial2 = _axial(shape, pts)
+    return (t >= 0.0) & (t < shape["length"]) & (radial2 < shape["radius"] ** 2)
+
+
+def cylinder_volume(shape: dict, dim: int) -> float:
+    r, length = shape["radius"], shape["length"]
+    return 2.0 * r * length if dim == 2 else math.pi * r**2 * length
+
+
+def cone_contains(shape: dict, pts: np.ndarray) -> np.ndarray:
+    t, radial2 = _axial(shape, pts)
+    r = shape["radius"] * (1.0 - t / shape["length"])
+    return (t >= 0.0) & (t < shape["length"]) & (radial2 < r * r)
+
+
+def cone_volume(shape: dict, dim: int) -> float:
+    r, length = shape["radius"], shape["length"]
+    return r * length if dim == 2 else math.pi * r**2 * length / 3.0
+
+
+def _disc_extent(shape: dict, dim: int) -> np.ndarray:
+    """Half-extent along each axis of the end disc (2D: end segment) of radius `radius`."""
+    a = _unit(shape)[:dim]
+    return shape["radius"] * np.sqrt(np.maximum(1.0 - a * a, 0.0))
+
+
+def cylinder_bounds(shape: dict, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    base = _vec(shape, "base")[:dim]
+    top = base + shape["length"] * _unit(shape)[:dim]
+    ext = _disc_extent(shape, dim)
+    return np.minimum(base, top) - ext, np.maximum(base, top) + ext
+
+
+def cone_bounds(shape: dict, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    base = _vec(shape, "base")[:dim]
+    apex = base + shape["length"] * _unit(shape)[:dim]
+    ext = _disc_extent(shape, dim)
+    return np.minimum(base - ext, apex), np.maximum(base + ext, apex)
+
+
+def _axis_in_plane(shape: dict, axis: int) -> bool:
+    scale = shape["length"] + shape["radius"] + float(np.abs(_vec(shape, "base")).sum())
+    base, a = _vec(shape, "base"), _unit(shape)
+    return _same(base[axis], 0.0, scale) and _same(a[axis], 0.0, 1.0)
+
+
+def cylinder_symmetric(shape: dict, axis: int) -> bool:
+    """Axis in the plane, or along its normal with the middle of the cylinder on it."""
+    if _axis_in_plane(shape, axis):
+        return True
+    a = _unit(shape)
+    middle = _vec(shape, "base")[axis] + 0.5 * shape["length"] * a[axis]
+    return _same(abs(a[axis]), 1.0, 1.0) and _same(middle, 0.0, shape["length"])
+
+
+def cone_symmetric(shape: dict, axis: int) -> bool:
+    return _axis_in_plane(shape, axis)
+
+
+# --------------------------------------------------------------------------- registry
+
+
+@dataclass(frozen=True)
+class Shape:
+    contains: Callable[[dict, np.ndarray], np.ndarray]
+    volume: Callable[[dict, int], float]
+    bounds: Callable[[dict, int], tuple[np.ndarray, np.ndarray]]
+    symmetric: Callable[[dict, int], bool]
+    dims: tuple[int, ...]
+
+
+_BOX = (box_contains, box_volume, box_bounds, box_symmetric)
+_BALL = (ball_contains, ball_volume, ball_bounds, ball_symmetric)
+
+SHAPES: dict[str, Shape] = {
+    "segment": Shape(segment_contains, segment_volume, segment_bounds, segment_symmetric, (1,)),
+    "rectangle": Shape(*_BOX, (2,)),
+    "box": Shape(*_BOX, (3,)),
+    "circle": Shape(*_BALL, (2,)),
+    "sphere": Shape(*_BALL, (3,)),
+    "cylinder": Shape(
+        cylinder_contains, cylinder_volume, cylinder_bounds, cylinder_symmetric, (2, 3)
+    ),
+    "cone": Shape(cone_contains, cone_volume, cone_bounds, cone_symmetric, (2, 3)),
+}
+
+_FIRST_VECTOR = {"rectangle": "lo", "box": "lo", "circle": "center", "sphere": "center"}
+
+
+def contains(shape: dict, pts: np.ndarray) -> np.ndarray:
+    """Mask of the points (N, 3) inside the shape."""
+    return SHAPES[shape["kind"]].contains(shape, pts)
+
+
+def volume(shape: dict, dim: int) -> float:
+    """Analytic length (1D), area (2D) or volume (3D) of the shape."""
+    return float(SHAPES[shape["kind"]].volume(shape, dim))
+
+
+def bounds(shape: dict, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned bounding box (lo, hi) of the shape, `dim` floats each."""
+    return SHAPES[shape["kind"]].bounds(shape, dim)
+
+
+def symmetric(shape: dict, axis: int) -> bool:
+    """Whether the shape is its own mirror image in the plane x_axis = 0 (axis 0, 1, 2)."""
+    return bool(SHAPES[shape["kind"]].symmetric(shape, axis))
+
+
+def dimension_of(shape: dict) -> int:
+    """The dimension a shape's keys are written in (the length of its vectors)."""
+    kind = shape["kind"]
+    if kind == "segment":
+        return 1
+    return len(shape[_FIRST_VECTOR.get(kind, "base")])
+
+
+def measure(shape: dict) -> float:
+    """Length, area or volume of a shape, in the dimension its vectors are written in."""
+    return volume(shape, dimension_of(shape))

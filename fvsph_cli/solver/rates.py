@@ -59,12 +59,13 @@ def _continuity_pass(method, dim, n_real, x, v, rho, h, m, start, idx, d0, divv,
                 r2 += dx * dx
                 vr += (v[i, a] - v[j, a]) * dx
             r = math.sqrt(r2)
+            rr = r if r > 0.0 else 1.0  # coincident particles: dW/dr(0) = 0, no gradient
             h_ij = 0.5 * (h[i] + h[j])
             # v_ij . grad_i W = (v_ij . r_ij / r) dW/dr
-            s_d0 += m[j] * vr * kernel_dwdr(r, h_ij, dim) / r
+            s_d0 += m[j] * vr * kernel_dwdr(r, h_ij, dim) / rr
             if method != STANDARD:
                 s_dwdh += m[j] * kernel_dwdh(r, h[i], dim)
-                s_own += m[j] * vr * kernel_dwdr(r, h[i], dim) / r
+                s_own += m[j] * vr * kernel_dwdr(r, h[i], dim) / rr
         d0[i] = s_d0
         divv[i] = -s_d0 / rho[i]
         if method != STANDARD:
@@ -178,6 +179,7 @@ def _force_pass(
             r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero
             vr = (v[i, 0] - v[j, 0]) * dx0 + (v[i, 1] - v[j, 1]) * dx1 + (v[i, 2] - v[j, 2]) * dx2
             r = math.sqrt(r2)
+            rr = r if r > 0.0 else 1.0  # coincident particles: dW/dr(0) = 0, no gradient
             h_ij = 0.5 * (h[i] + h[j])
             rho_ij = 0.5 * (rho[i] + rho[j])
             dwdr_ij = kernel_dwdr(r, h_ij, dim)
@@ -185,9 +187,9 @@ def _force_pass(
             pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
             mu_i = max(mu_i, abs(mu))
             if method == STANDARD:
-                coef = m[j] * (P_i + P_j + pi_ij) * dwdr_ij / r
+                coef = m[j] * (P_i + P_j + pi_ij) * dwdr_ij / rr
             elif method == FVSPH_LITERAL:
-                coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * dwdr_ij / r
+                coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * dwdr_ij / rr
             else:
                 coef = (
                     m[j]
@@ -196,12 +198,12 @@ def _force_pass(
                         + f[j] * P_j * kernel_dwdr(r, h[j], dim)
                         + pi_ij * dwdr_ij
                     )
-                    / r
+                    / rr
                 )
             ax -= coef * dx0
             ay -= coef * dx1
             az -= coef * dx2
-            visc_work += 0.5 * m[j] * pi_ij * vr * dwdr_ij / r
+            visc_work += 0.5 * m[j] * pi_ij * vr * dwdr_ij / rr
             q_j = g1 * h[j] * cs[j] + g2 * h[j] * h[j] * (abs(divv[j]) - divv[j])
             heat += (
                 m[j]

@@ -2,7 +2,7 @@
 
 import logging
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -35,13 +35,12 @@ class Stats:
     non_converged_steps: int = 0
     dt_min: float = np.inf
     dt_max: float = 0.0
-    extra: dict = field(default_factory=dict)
 
 
 class Evaluator:
     """Evaluates the rates of a state: burn, EOS, ghosts, neighbours, method rates."""
 
-    def __init__(self, case: dict, stats: Stats):
+    def __init__(self, case: dict):
         solver = case["solver"]
         self.method = method_code(solver)
         self.axes = np.array([AXES[a] for a in case["domain"]["symmetry"]], dtype=np.int64)
@@ -53,9 +52,7 @@ class Evaluator:
             "tolerance": solver["fvsph"]["tolerance"],
             "max_iterations": solver["fvsph"]["max_iterations"],
         }
-        self.stats = stats
-        self.beta_burn = bool(case["burn"]["volumetric"])
-        self.last_info: dict = {}
+        self.volumetric_burn = bool(case["burn"]["volumetric"])
 
     def extended(self, state: State) -> dict:
         """Real particles followed by their mirror ghosts."""
@@ -88,7 +85,7 @@ class Evaluator:
             state.rho,
             state.rho0,
             state.rho_cj,
-            self.beta_burn,
+            self.volumetric_burn,
         )
         state.update_eos()
         arrays = self.extended(state)
@@ -99,7 +96,6 @@ class Evaluator:
         for name in ("drho", "du", "dh", "mu_max", "f"):
             setattr(state, name, arrays[name][:n].copy())
         info["mean_neighbours"] = nbr[1].shape[0] / max(n, 1)
-        self.last_info = info
         return info
 
 
@@ -165,7 +161,7 @@ class Run:
         self.case = case
         self.state = state
         self.stats = Stats()
-        self.evaluate = Evaluator(case, self.stats)
+        self.evaluate = Evaluator(case)
         self.on_output = on_output
         self.on_checkpoint = on_checkpoint or (lambda state, dt: None)
         self.on_progress = on_progress or (lambda state, dt, frac: None)
@@ -180,7 +176,6 @@ class Run:
         self.next_checkpoint = case["output"]["checkpoint_every"]
         if resume is not None:
             self.stats = Stats(**resume["stats"])
-            self.evaluate.stats = self.stats
             self.dt_first = resume["dt_first"]
             self.next_checkpoint = resume["next_checkpoint"]
 

@@ -7,6 +7,7 @@ import numpy as np
 from fvsph_cli.burn import DET_PLANE, DET_POINT, lighting_times
 from fvsph_cli.eos import COL_D, EOS_JWL, material_row, update_eos
 from fvsph_cli.geometry import fill_body
+from fvsph_cli.sources import apply_deposits
 
 EVOLVED = ("x", "v", "rho", "u", "h")  # integrated in time
 RATES = ("acc", "drho", "du", "dh")  # their rates, kept between steps by the leapfrog
@@ -93,7 +94,8 @@ def build_state(case: dict) -> State:
     table = np.array([material_row(case["materials"][nm]) for nm in names])
     parts = {k: [] for k in ("x", "v", "rho", "u", "m", "mat", "spacing", "body")}
     for k_body, body in enumerate(case["bodies"]):
-        pts, spacing = fill_body(body, dim)
+        filled = fill_body(body, dim, case["domain"]["symmetry"])
+        pts, spacing = filled.points, filled.spacing
         n = pts.shape[0]
         vel = np.zeros((n, 3))
         vel[:, :dim] = body["v"]
@@ -101,7 +103,7 @@ def build_state(case: dict) -> State:
         parts["v"].append(vel)
         parts["rho"].append(np.full(n, body["rho"]))
         parts["u"].append(np.full(n, body["u"]))
-        parts["m"].append(np.full(n, body["rho"] * spacing**dim))
+        parts["m"].append(np.full(n, body["rho"] * filled.particle_volume))
         parts["mat"].append(np.full(n, names.index(body["material"]), np.int64))
         parts["spacing"].append(np.full(n, spacing))
         parts["body"].append(np.full(n, k_body, np.int64))
@@ -139,4 +141,5 @@ def build_state(case: dict) -> State:
     cj_rho = [_cj_density(case["materials"][nm]) for nm in names]
     state.rho_cj = np.array(cj_rho)[material]
     state.acc = np.zeros((n, 3))
+    apply_deposits(state, case)
     return state

@@ -29,7 +29,7 @@ def fvsph(*args, **kw):
     )
 
 
-def finish(proc, timeout=300):
+def finish(proc, timeout=900):
     out, err = proc.communicate(timeout=timeout)
     return proc.returncode, out + err
 

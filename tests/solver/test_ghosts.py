@@ -4,7 +4,7 @@ import numpy as np
 
 from fvsph_cli.case import load_case
 from fvsph_cli.solver.ghosts import ghost_sources
-from fvsph_cli.solver.run import Evaluator, Stats
+from fvsph_cli.solver.run import Evaluator
 from fvsph_cli.solver.state import build_state
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
@@ -26,7 +26,7 @@ def test_extended_arrays_reflect_position_and_normal_velocity():
     case = load_case(CASES / "tnt_slab_1d.toml", ['domain.symmetry=["x"]'])
     state = build_state(case)
     state.v[:, 0] = np.linspace(-100.0, 100.0, state.n)
-    ev = Evaluator(case, Stats())
+    ev = Evaluator(case)
     arrays = ev.extended(state)
     src = arrays["ghost_src"]
     assert src.shape[0] > 0

@@ -8,7 +8,7 @@ import pytest
 
 from fvsph_cli.case import load_case
 from fvsph_cli.kernels import kernel_dwdh
-from fvsph_cli.solver.run import Evaluator, Stats
+from fvsph_cli.solver.run import Evaluator
 from fvsph_cli.solver.state import build_state
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
@@ -32,7 +32,7 @@ def disordered_gas(method: str, form: str = "consistent", seed: int = 3):
     state.v[:, 0] = rng.normal(0.0, 0.5, state.n)
     state.u *= 1.0 + 0.3 * rng.random(state.n)
     state.h *= 1.0 + 0.2 * rng.random(state.n)
-    ev = Evaluator(case, Stats())
+    ev = Evaluator(case)
     info = ev(state)
     return state, ev, info
 
