@@ -40,7 +40,11 @@ def run_metrics(outdir: Path) -> dict:
         "energy_error": summary.get("energy", {}).get("relative_error"),
         "mass_error": summary.get("mass", {}).get("relative_error"),
     }
-    if any(m["eos"] == "jwl" for m in case["materials"].values()):
+    if case.get("deposits"):
+        from fvsph_cli.analysis.sedov import sedov_metrics
+
+        base.update(kind="blast", final=sedov_metrics(snaps[-1], case))
+    elif any(m["eos"] == "jwl" for m in case["materials"].values()):
         setup = slab_setup(case)
         per_time = [slab_metrics(s, setup) for s in snaps if s["time"] > setup.t_det]
         final = per_time[-1]
@@ -91,10 +95,27 @@ def tube_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def blast_table(rows: list[dict]) -> str:
+    lines = [
+        "| run | method | N | t | R exact | R (density peak) | error | peak rho / exact | L1 rho |",
+        "|" + "---|" * 9,
+    ]
+    for r in rows:
+        f = r["final"]
+        lines.append(
+            f"| {r['run']} | {r['method']} | {r['n_particles']} | {f['time']:.3g} "
+            f"| {f['shock_radius_exact']:.4f} | {f['shock_radius']:.4f} "
+            f"| {_pct(f['shock_radius_error'])} "
+            f"| {f['peak_density']:.3g} / {f['peak_density_exact']:.3g} | {f['l1_density']:.4f} |"
+        )
+    return "\n".join(lines)
+
+
 def compare_text(rows: list[dict]) -> str:
     parts = []
     slabs = [r for r in rows if r["kind"] == "slab"]
     tubes = [r for r in rows if r["kind"] == "tube"]
+    blasts = [r for r in rows if r["kind"] == "blast"]
     if slabs:
         cj, k3 = slabs[0]["cj_jwl"], slabs[0]["cj_k3"]
         parts.append(
@@ -106,4 +127,7 @@ def compare_text(rows: list[dict]) -> str:
         parts.append(slab_table(slabs))
     if tubes:
         parts.append(tube_table(tubes))
+    if blasts:
+        parts.append("Sedov blast: shock radius against R = xi0 (E t^2 / rho0)^(1/5).")
+        parts.append(blast_table(blasts))
     return "\n\n".join(parts)

@@ -198,6 +198,14 @@ def test_reduced_sedov_run(run_case_file):
     # a deposit that ignored the mirrors (1/8 of E) by -34 %.
     assert abs(m["shock_radius_error"]) < 0.04, m
     assert 1.2 < m["peak_density"] < 2.0  # measured 1.39: 12 particles per radius smear it
+    # the command line reports the same
+    from click.testing import CliRunner
+
+    from fvsph_cli.cli import main
+
+    res = CliRunner().invoke(main, ["compare", str(outdir)])
+    assert res.exit_code == 0, res.output
+    assert "Sedov blast" in res.output and f"{m['shock_radius']:.4f}" in res.output
 
 
 def test_octant_equals_whole_cube(run_case_file):
