@@ -142,3 +142,45 @@ def test_resolved_case_reruns_identically(tmp_path):
     out2 = tmp_path / "b"
     assert invoke("run", out / "case.toml", "-o", out2, "-q", "--max-steps", 20).exit_code == 0
     assert (out / "case.toml").read_text() == (out2 / "case.toml").read_text()
+
+
+def test_wall_clock_checkpoints(tmp_path):
+    out = tmp_path / "wall"
+    res = invoke(
+        "run",
+        CASES / "sod_1d.toml",
+        "-o",
+        out,
+        "-q",
+        "--max-steps",
+        30,
+        "--set",
+        "output.checkpoint_every=100.0",
+        "--set",
+        "output.checkpoint_wall=1e-9",
+    )
+    assert res.exit_code == 0, res.output
+    log = (out / "log.txt").read_text()
+    assert log.count("checkpoint at") >= 30  # every step, by wall clock alone
+    assert (out / "checkpoint.h5").exists() and (out / "checkpoint.prev.h5").exists()
+
+
+def test_cut_plane_plot_of_a_2d_run(tmp_path):
+    out = tmp_path / "c2d"
+    res = invoke(
+        "run",
+        CASES / "shaped_charge_2d.toml",
+        "-o",
+        out,
+        "-q",
+        "--set",
+        "bodies.0.spacing=4e-3",
+        "--set",
+        "solver.t_end=4e-6",
+    )
+    assert res.exit_code == 0, res.output
+    png = tmp_path / "cut.png"
+    res = invoke("plot", out, "--times", "2e-6,4e-6", "-o", png)
+    assert res.exit_code == 0, res.output
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert invoke("plot", out, "--times", "soon").exit_code == 2

@@ -40,3 +40,19 @@ def test_failed_run_says_why(tmp_path, overrides, reason):
     assert summary["bad_particle_ids"]
     _, snaps = load_run(out)
     assert snaps[-1]["step"] == summary["steps"]  # the failing state is written
+
+
+def test_collapsing_h_is_detected():
+    from fvsph_cli.case import load_case
+    from fvsph_cli.solver.run import Failure, Run
+    from fvsph_cli.solver.state import build_state
+
+    case = load_case(CASES / "sod_1d.toml")
+    state = build_state(case)
+    run = Run(case, state, on_output=lambda s: None)
+    info = {"iterations": 1, "change": 0.0, "worst": 0}
+    run.check_state(info)  # a healthy state passes
+    state.h[7] = 1e-4 * state.h_initial[7]
+    with pytest.raises(Failure, match="h collapsed") as exc:
+        run.check_state(info)
+    assert exc.value.ids == [7]
