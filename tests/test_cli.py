@@ -184,3 +184,27 @@ def test_cut_plane_plot_of_a_2d_run(tmp_path):
     assert res.exit_code == 0, res.output
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert invoke("plot", out, "--times", "soon").exit_code == 2
+
+
+def test_a_new_run_replaces_the_old_runs_files(tmp_path):
+    out = tmp_path / "again"
+    assert invoke("run", CASES / "sod_1d.toml", "-o", out, "-q").exit_code == 0
+    assert (out / "checkpoint.h5").exists()
+    # the second run stops before its first checkpoint: nothing of the first may be left
+    res = invoke(
+        "run",
+        CASES / "sod_1d.toml",
+        "-o",
+        out,
+        "-q",
+        "--max-steps",
+        1,
+        "--set",
+        "output.checkpoint_wall=0.0",
+        "--set",
+        "output.checkpoint_every=0.19",
+    )
+    assert res.exit_code == 0
+    snaps = sorted((out / "snapshots").glob("*.h5"))
+    assert len(snaps) == 2  # t = 0 and the stop, not the first run's five
+    assert not (out / "checkpoint.prev.h5").exists()

@@ -9,9 +9,6 @@ from fvsph_cli.eos import COL_D, EOS_JWL, material_row, update_eos
 from fvsph_cli.geometry import fill_body
 from fvsph_cli.sources import apply_deposits
 
-EVOLVED = ("x", "v", "rho", "u", "h")  # integrated in time
-RATES = ("acc", "drho", "du", "dh")  # their rates, kept between steps by the leapfrog
-
 
 @dataclass
 class State:
