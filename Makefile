@@ -2,7 +2,7 @@
 PY ?= .venv/bin/python
 VENV ?= .venv
 
-.PHONY: help install run test lint format validation docs cases clean
+.PHONY: help install run test lint format bench validation docs cases clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F ':.*## ' '{printf "  %-12s %s\n", $$1, $$2}'
@@ -27,6 +27,9 @@ lint:  ## ruff lint and format check
 format:  ## ruff format in place
 	$(VENV)/bin/ruff format .
 	$(VENV)/bin/ruff check --fix .
+
+bench:  ## speed benchmarks (minutes); add PYSPH=1 for PySPH side by side (needs .venv-pysph)
+	$(PY) benchmarks/bench.py $(if $(PYSPH),--pysph,)
 
 validation:  ## regenerate docs/data and docs/figures of the validation docs (about 30 minutes)
 	$(PY) docs/scripts/validate_slab.py --long

@@ -1,0 +1,148 @@
+"""fvsph benchmarks (`make bench`): marginal cost per step of whole time steps, measured as the
+difference of two runs of different step counts (start-up, compilation and the first snapshot
+cancel), for the Sedov blast, the shaped charge (full and quarter) and the 1D slab.
+
+    python benchmarks/bench.py [--quick] [--threads N] [--pysph]
+
+Prints one table: particles, mean neighbours, threads, marginal seconds per step,
+particle-steps/s, pair interactions/s (particles x mean neighbours per step), peak memory per
+particle, and the cold (empty Numba cache) and warm start-up of the command line. With
+--pysph and .venv-pysph/ installed (pip install pysph==1.0b2 there), it also runs
+benchmarks/pysph_sedov.py on the same Sedov problem and prints the ratio.
+"""
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+WHOLE_CUBE = [  # the Sedov case as the whole cube (74,088 particles), no mirror planes
+    "domain.symmetry=[]",
+    "bodies.0.shape.lo=[-0.5, -0.5, -0.5]",
+    "deposits.0.energy=1.0",
+]
+BENCHES = {
+    "sedov_3d (whole cube)": ("sedov_3d.toml", WHOLE_CUBE, (5, 25)),
+    "shaped_charge_3d": ("shaped_charge_3d.toml", [], (5, 25)),
+    "shaped_charge_3d_quarter": ("shaped_charge_3d_quarter.toml", [], (5, 45)),
+    "tnt_slab_1d": ("tnt_slab_1d.toml", [], (50, 550)),
+}
+
+
+def _run(case_file: str, overrides: list[str], steps: int, threads: int) -> dict:
+    """Run in a fresh process (so that peak memory is this run's), return the summary."""
+    out = Path(tempfile.mkdtemp(prefix="fvsph-bench-"))
+    code = (
+        "import json, resource, sys\n"
+        "from fvsph_cli.case import dump_case, load_case\n"
+        "from fvsph_cli.simulate import run_case\n"
+        "import numba\n"
+        f"numba.set_num_threads({threads})\n"
+        f"case = load_case({str(ROOT / 'cases' / case_file)!r}, {overrides!r})\n"
+        f"case['output']['formats'] = ['hdf5']\n"
+        f"s = run_case(case, dump_case(case), {str(out)!r}, max_steps={steps}, verbosity=-1)\n"
+        "s['maxrss_kb'] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
+        "print(json.dumps({k: s[k] for k in ('n_particles', 'steps', 'wall_s', "
+        "'mean_neighbours', 'threads', 'maxrss_kb', 'status')}))\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    shutil.rmtree(out, ignore_errors=True)
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def bench(name: str, threads: int) -> dict:
+    case_file, overrides, (s1, s2) = BENCHES[name]
+    a = _run(case_file, overrides, s1, threads)
+    b = _run(case_file, overrides, s2, threads)
+    per_step = (b["wall_s"] - a["wall_s"]) / (b["steps"] - a["steps"])
+    n = b["n_particles"]
+    return {
+        "case": name, "n_particles": n, "mean_neighbours": b["mean_neighbours"],
+        "threads": b["threads"], "steps": f"{a['steps']}/{b['steps']}",
+        "seconds_per_step": per_step, "particle_steps_per_s": n / per_step,
+        "pairs_per_s": n * b["mean_neighbours"] / per_step,
+        "peak_kb_per_particle": b["maxrss_kb"] / n,
+    }  # fmt: skip
+
+
+def startup() -> dict:
+    """Wall time of `fvsph check` on the slab with an empty and with a warm Numba cache."""
+    cmd = [sys.executable, "-m", "fvsph_cli.cli", "check", str(ROOT / "cases/tnt_slab_1d.toml")]
+    for cache in (ROOT / "fvsph_cli").rglob("*.nb[ic]"):
+        cache.unlink()
+    t0 = time.perf_counter()
+    subprocess.run(cmd, capture_output=True, check=True)
+    cold = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    subprocess.run(cmd, capture_output=True, check=True)
+    return {"cold_s": cold, "warm_s": time.perf_counter() - t0}
+
+
+def pysph(n: int) -> dict | None:
+    py = ROOT / ".venv-pysph" / "bin" / "python"
+    script = ROOT / "benchmarks" / "pysph_sedov.py"
+    if not (py.exists() and script.exists()):
+        print("PySPH: .venv-pysph or benchmarks/pysph_sedov.py missing; skipped", file=sys.stderr)
+        return None
+    env = dict(os.environ, OMP_NUM_THREADS="2")
+    res = subprocess.run(
+        [str(py), str(script), "--n", str(n)], capture_output=True, text=True, env=env, check=True
+    )
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="the quarter charge and the slab only")
+    ap.add_argument("--threads", type=int, default=os.cpu_count())
+    ap.add_argument("--pysph", action="store_true", help="also PySPH's tsph on the Sedov case")
+    ap.add_argument("--no-startup", action="store_true", help="skip the cold-cache start-up")
+    args = ap.parse_args()
+    names = ["shaped_charge_3d_quarter", "tnt_slab_1d"] if args.quick else list(BENCHES)
+    cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo")
+                if ln.startswith("model name")), platform.processor())  # fmt: skip
+    print(
+        f"fvsph benchmarks, {time.strftime('%Y-%m-%d')}, {cpu}, {os.cpu_count()} cores, "
+        f"{args.threads} threads"
+    )
+    print(
+        "| case | particles | mean neighbours | threads | steps | s/step | particle-steps/s "
+        "| pair interactions/s | peak KiB/particle |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|")
+    rows = {}
+    for name in names:
+        r = rows[name] = bench(name, args.threads)
+        print(
+            f"| {name} | {r['n_particles']} | {r['mean_neighbours']:.1f} | {r['threads']} "
+            f"| {r['steps']} | {r['seconds_per_step']:.4g} | {r['particle_steps_per_s']:.3g} "
+            f"| {r['pairs_per_s']:.3g} | {r['peak_kb_per_particle']:.2f} |",
+            flush=True,
+        )
+    if not args.no_startup:
+        s = startup()
+        print(
+            f"\nstart-up (`fvsph check cases/tnt_slab_1d.toml`): cold Numba cache "
+            f"{s['cold_s']:.1f} s, warm {s['warm_s']:.1f} s"
+        )
+    if args.pysph and "sedov_3d (whole cube)" in rows:
+        ours = rows["sedov_3d (whole cube)"]
+        theirs = pysph(ours["n_particles"])
+        if theirs:
+            ratio = ours["particle_steps_per_s"] / theirs["particle_steps_per_s"]
+            print(
+                f"\nSedov 3D, {ours['n_particles']} particles: fvsph "
+                f"{ours['particle_steps_per_s']:.3g} particle-steps/s, PySPH tsph "
+                f"{theirs['particle_steps_per_s']:.3g} ({theirs}); ratio {ratio:.2f}"
+            )
+
+
+if __name__ == "__main__":
+    main()
