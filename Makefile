@@ -29,7 +29,7 @@ format:  ## ruff format in place
 	$(VENV)/bin/ruff check --fix .
 
 bench:  ## speed benchmarks (minutes); add PYSPH=1 for PySPH side by side (needs .venv-pysph)
-	$(PY) benchmarks/bench.py $(if $(PYSPH),--pysph,)
+	$(PY) benchmarks/bench.py --scaling $(if $(PYSPH),--pysph,)
 
 validation:  ## regenerate docs/data and docs/figures of the validation docs (about 30 minutes)
 	$(PY) docs/scripts/validate_slab.py --long

@@ -59,6 +59,7 @@ def _run(case_file: str, overrides: list[str], steps: int, threads: int) -> dict
 
 def bench(name: str, threads: int) -> dict:
     case_file, overrides, (s1, s2) = BENCHES[name]
+    _run(case_file, overrides, 1, threads)  # warm the Numba cache: no compiling in the timing
     a = _run(case_file, overrides, s1, threads)
     b = _run(case_file, overrides, s2, threads)
     per_step = (b["wall_s"] - a["wall_s"]) / (b["steps"] - a["steps"])
@@ -70,6 +71,31 @@ def bench(name: str, threads: int) -> dict:
         "pairs_per_s": n * b["mean_neighbours"] / per_step,
         "peak_kb_per_particle": b["maxrss_kb"] / n,
     }  # fmt: skip
+
+
+def scaling(threads: int) -> None:
+    """Cost per particle-step against N (Sedov, whole cube) and against the thread count."""
+    print("\n| scaling | particles | threads | s/step | particle-steps/s | µs per particle-step |")
+    print("|---|---|---|---|---|---|")
+    for side in (22, 34, 53):  # about 10k, 40k, 150k particles
+        BENCHES[f"sedov {side}^3"] = (
+            "sedov_3d.toml",
+            [*WHOLE_CUBE, f"bodies.0.spacing={1.0 / side!r}"],
+            (3, 13),
+        )
+        r = bench(f"sedov {side}^3", threads)
+        print(
+            f"| N | {r['n_particles']} | {r['threads']} | {r['seconds_per_step']:.4g} "
+            f"| {r['particle_steps_per_s']:.3g} | {1e6 / r['particle_steps_per_s']:.2f} |",
+            flush=True,
+        )
+    for n_threads in (1, 2):
+        r = bench("shaped_charge_3d_quarter", n_threads)
+        print(
+            f"| threads | {r['n_particles']} | {r['threads']} | {r['seconds_per_step']:.4g} "
+            f"| {r['particle_steps_per_s']:.3g} | {1e6 / r['particle_steps_per_s']:.2f} |",
+            flush=True,
+        )
 
 
 def startup() -> dict:
@@ -104,6 +130,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=os.cpu_count())
     ap.add_argument("--pysph", action="store_true", help="also PySPH's tsph on the Sedov case")
     ap.add_argument("--no-startup", action="store_true", help="skip the cold-cache start-up")
+    ap.add_argument("--scaling", action="store_true", help="also N = 10k/40k/150k, 1/2 threads")
     args = ap.parse_args()
     names = ["shaped_charge_3d_quarter", "tnt_slab_1d"] if args.quick else list(BENCHES)
     cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo")
@@ -126,6 +153,8 @@ def main() -> None:
             f"| {r['pairs_per_s']:.3g} | {r['peak_kb_per_particle']:.2f} |",
             flush=True,
         )
+    if args.scaling:
+        scaling(args.threads)
     if not args.no_startup:
         s = startup()
         print(
