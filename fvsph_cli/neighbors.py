@@ -1,155 +1,266 @@
-"""Neighbour search: a cell linked list (counting sort into cells) and its brute-force twin.
+"""Neighbour search: a bounding-volume tree over particles sorted along a Morton curve.
 
-Pairs (i, j), i a real particle, j any particle (real or ghost), j != i, within
+Pairs (i, j), i a real particle, j any particle (real or mirror image), j != i, within
 2 max(h_i, h_j): the support of W(r, h_ij) with h_ij = (h_i + h_j)/2 and of W(r, h_i).
-Result in CSR form: the neighbours of i are idx[start[i]:start[i + 1]].
-"""
 
-import math
+Why a tree and not a cell grid: the products of a charge span a factor 7 in h (compressed
+gas beside gas expanding into vacuum); cells sized for one h make the others visit far too many
+candidates. Here the particles are sorted along a Z-order (Morton) curve by a stable radix sort,
+consecutive runs of LEAF_SIZE particles form the leaves of a complete binary tree in heap
+layout, and every node stores its bounding box and its largest h. A query for particle i
+descends into a node only if the node's box lies within 2 max(h_i, h_max(node)) of i: one
+pass finds the symmetric pair set, for any spread of h, with no second gather or serial pass.
+
+Mirror images across symmetry planes are found the same way, by querying the tree at the
+reflected position of i; only images that some real particle actually needs become ghosts.
+
+The neighbours of i come out in increasing index of the extended array (sorted reals, then
+ghosts ordered by reflection and source): a function of the state alone, whatever the thread
+count, so that results are deterministic and a resumed run continues bit for bit.
+"""
 
 import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.kernels import SUPPORT
 
-MAX_CELLS_PER_PARTICLE = 4  # cap on the grid size when particles spread far (vacuum expansion)
+LEAF_SIZE = 8
+KEY_BITS = 30  # Morton key bits: 10 per axis in 3D, 15 in 2D, 30 in 1D
+RADIX_BITS = 10  # three stable counting-sort passes over 30-bit keys
+RADIX_BUCKETS = 1 << RADIX_BITS
 
 
 @njit(cache=True)
-def _grid(x, n_all, dim, cell_size):
-    lo = np.zeros(3)
-    ncell = np.ones(3, dtype=np.int64)
+def morton_keys(x, n, dim, keys):
+    """Z-order key of each of the first n positions, on a grid over their bounding box."""
+    bits = KEY_BITS // dim
+    top = (1 << bits) - 1
+    lo = np.empty(3)
+    scale = np.empty(3)
     for a in range(dim):
-        lo[a] = x[:n_all, a].min()
-        hi = x[:n_all, a].max()
-        ncell[a] = max(1, int(math.floor((hi - lo[a]) / cell_size)) + 1)
-    # enlarge the cells if the grid would be far larger than the particle count
-    while ncell[0] * ncell[1] * ncell[2] > MAX_CELLS_PER_PARTICLE * n_all + 27:
-        cell_size *= 1.5
-        for a in range(dim):
-            hi = x[:n_all, a].max()
-            ncell[a] = max(1, int(math.floor((hi - lo[a]) / cell_size)) + 1)
-    return lo, ncell, cell_size
+        lo_a = x[0, a]
+        hi_a = x[0, a]
+        for i in range(n):
+            lo_a = min(lo_a, x[i, a])
+            hi_a = max(hi_a, x[i, a])
+        lo[a] = lo_a
+        scale[a] = top / (hi_a - lo_a) if hi_a > lo_a else 0.0
+    for i in range(n):
+        key = 0
+        for b in range(bits - 1, -1, -1):
+            for a in range(dim):
+                c = min(int((x[i, a] - lo[a]) * scale[a]), top)
+                key = (key << 1) | ((c >> b) & 1)
+        keys[i] = key
 
 
 @njit(cache=True)
-def _cell_coord(x, i, a, lo, cell_size, ncell):
-    c = int((x[i, a] - lo[a]) / cell_size)
-    return min(max(c, 0), ncell[a] - 1)
+def radix_argsort(keys, n, perm, tmp, counts):
+    """Stable argsort of n non-negative keys below 2**KEY_BITS into perm (LSD radix sort)."""
+    for i in range(n):
+        perm[i] = i
+    for shift in range(0, KEY_BITS, RADIX_BITS):
+        for b in range(RADIX_BUCKETS + 1):
+            counts[b] = 0
+        for i in range(n):
+            counts[((keys[perm[i]] >> shift) & (RADIX_BUCKETS - 1)) + 1] += 1
+        for b in range(RADIX_BUCKETS):
+            counts[b + 1] += counts[b]
+        for i in range(n):
+            d = (keys[perm[i]] >> shift) & (RADIX_BUCKETS - 1)
+            tmp[counts[d]] = perm[i]
+            counts[d] += 1
+        for i in range(n):
+            perm[i] = tmp[i]
 
 
-@njit(cache=True)
-def _bin(x, n_all, dim, lo, ncell, cell_size):
-    n_cells = ncell[0] * ncell[1] * ncell[2]
-    cell_of = np.empty(n_all, dtype=np.int64)
-    counts = np.zeros(n_cells + 1, dtype=np.int64)
-    for i in range(n_all):
-        c = 0
-        for a in range(dim - 1, -1, -1):
-            c = c * ncell[a] + _cell_coord(x, i, a, lo, cell_size, ncell)
-        cell_of[i] = c
-        counts[c + 1] += 1
-    cell_start = np.cumsum(counts)
-    fill = cell_start[:-1].copy()
-    order = np.empty(n_all, dtype=np.int64)
-    for i in range(n_all):
-        order[fill[cell_of[i]]] = i
-        fill[cell_of[i]] += 1
-    return cell_start, order
-
-
-@njit(cache=True)
-def _cell_range(x, i, a, dim, lo, cell_size, ncell, span):
-    """First and last cell along axis a within `span` cells of particle i."""
-    if a >= dim:
-        return 0, 0
-    c = _cell_coord(x, i, a, lo, cell_size, ncell)
-    reach = min(int(math.ceil(span)), ncell[a])
-    return max(c - reach, 0), min(c + reach, ncell[a] - 1)
-
-
-@njit(cache=True)
-def _gather(i, x, h, dim, lo, ncell, cell_size, cell_start, order, out, cross, write_at, n_real):
-    """Count, or store from out[write_at], the j != i with r_ij < 2 h_i (i's own support).
-
-    When storing, cross[k] = 1 marks a real j whose own support does not reach i (r >= 2 h_j):
-    j needs i added to its list. The cells scanned reach 2 h_i, however large h_i is.
-    """
-    # cell ranges per axis (unused axes have one cell); scalars, no allocation per particle
-    span = SUPPORT * h[i] / cell_size
-    z0, z1 = _cell_range(x, i, 2, dim, lo, cell_size, ncell, span)
-    y0, y1 = _cell_range(x, i, 1, dim, lo, cell_size, ncell, span)
-    x0, x1 = _cell_range(x, i, 0, dim, lo, cell_size, ncell, span)
-    rad2 = (SUPPORT * h[i]) ** 2
-    count = 0
-    for cz in range(z0, z1 + 1):
-        for cy in range(y0, y1 + 1):
-            for cx in range(x0, x1 + 1):
-                c = (cz * ncell[1] + cy) * ncell[0] + cx
-                for k in range(cell_start[c], cell_start[c + 1]):
-                    j = order[k]
-                    if j == i:
-                        continue
-                    r2 = 0.0
-                    for a in range(dim):
-                        d = x[i, a] - x[j, a]
-                        r2 += d * d
-                    if r2 < rad2:
-                        if write_at >= 0:
-                            out[write_at + count] = j
-                            far = j < n_real and r2 >= (SUPPORT * h[j]) ** 2
-                            cross[write_at + count] = 1 if far else 0
-                        count += 1
-    return count
+def tree_leaves(n: int) -> int:
+    """Leaf count of the complete tree over n particles (a power of two)."""
+    leaves = 1
+    while leaves * LEAF_SIZE < n:
+        leaves *= 2
+    return leaves
 
 
 @njit(cache=True, parallel=True)
-def find_neighbors(x, h, n_real, n_all, dim):
-    """CSR neighbour lists (start, idx) of the n_real real particles among n_all particles.
+def build_tree(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax):
+    """Boxes and largest h of the 2 n_leaves nodes (heap layout: children of k are 2k, 2k+1;
+    leaf k covers the sorted particles [k LEAF_SIZE, (k+1) LEAF_SIZE)). Empty leaves get an
+    inverted box, which no query reaches."""
+    for k in prange(n_leaves):
+        node = n_leaves + k
+        hmax = 0.0
+        for a in range(3):
+            node_lo[node, a] = np.inf
+            node_hi[node, a] = -np.inf
+        for p in range(k * LEAF_SIZE, min((k + 1) * LEAF_SIZE, n)):
+            hmax = max(hmax, hs[p])
+            for a in range(3):
+                node_lo[node, a] = min(node_lo[node, a], xs[p, a])
+                node_hi[node, a] = max(node_hi[node, a], xs[p, a])
+        node_hmax[node] = hmax
+    for node in range(n_leaves - 1, 0, -1):
+        left = 2 * node
+        node_hmax[node] = max(node_hmax[left], node_hmax[left + 1])
+        for a in range(3):
+            node_lo[node, a] = min(node_lo[left, a], node_lo[left + 1, a])
+            node_hi[node, a] = max(node_hi[left, a], node_hi[left + 1, a])
 
-    Each particle gathers the particles inside its own support 2 h_i on a grid of cells sized
-    by the median h (so that a few large-h particles do not make every search visit far too
-    many candidates); the pair set within 2 max(h_i, h_j) is then the union of i's gather and
-    of the j whose gather holds i (flagged during the gather, added in a serial pass so that
-    the lists are deterministic whatever the thread count).
-    """
-    cell_size = SUPPORT * np.median(h[:n_all])
-    lo, ncell, cell_size = _grid(x, n_all, dim, cell_size)
-    cell_start, order = _bin(x, n_all, dim, lo, ncell, cell_size)
-    dummy = np.empty(0, dtype=np.int64)
-    no_flags = np.empty(0, dtype=np.uint8)
-    g_count = np.zeros(n_all, dtype=np.int64)
-    for i in prange(n_all):
-        g_count[i] = _gather(
-            i, x, h, dim, lo, ncell, cell_size, cell_start, order, dummy, no_flags, -1, n_real
-        )
-    g_start = np.zeros(n_all + 1, dtype=np.int64)
-    g_start[1:] = np.cumsum(g_count)
-    g_idx = np.empty(g_start[n_all], dtype=np.int64)
-    cross = np.empty(g_start[n_all], dtype=np.uint8)
-    for i in prange(n_all):
-        _gather(
-            i, x, h, dim, lo, ncell, cell_size, cell_start, order, g_idx, cross, g_start[i], n_real
-        )
-    # pairs that only j's support covers: j is in i's gather (flagged) but i is not in j's
-    extra = np.zeros(n_real, dtype=np.int64)
-    for k in range(g_start[n_all]):
-        if cross[k]:
-            extra[g_idx[k]] += 1
-    start = np.zeros(n_real + 1, dtype=np.int64)
-    start[1:] = np.cumsum(g_count[:n_real] + extra)
-    idx = np.empty(start[n_real], dtype=np.int64)
-    fill = np.empty(n_real, dtype=np.int64)
-    for i in prange(n_real):
-        n_own = g_count[i]
-        idx[start[i] : start[i] + n_own] = g_idx[g_start[i] : g_start[i] + n_own]
-        fill[i] = start[i] + n_own
-    for i in range(n_all):
-        for k in range(g_start[i], g_start[i + 1]):
-            if cross[k]:
-                j = g_idx[k]
-                idx[fill[j]] = i
-                fill[j] += 1
+
+@njit(cache=True)
+def _box_distance2(q0, q1, q2, node, node_lo, node_hi):
+    d2 = 0.0
+    q = (q0, q1, q2)
+    for a in range(3):
+        gap = max(node_lo[node, a] - q[a], q[a] - node_hi[node, a], 0.0)
+        d2 += gap * gap
+    return d2
+
+
+@njit(cache=True)
+def _query(q0, q1, q2, h_q, skip, code_base, xs, hs, n, n_leaves, node_lo, node_hi, node_hmax,
+           out, count, cap):  # fmt: skip
+    """Append code_base + j for every sorted particle j != skip with |q - x_j| < 2 max(h_q, h_j)
+    to out[count:cap] (counting on past cap); returns the new count. Depth-first, left child
+    first, without a stack: the complete heap layout gives the next node arithmetically, and
+    the leaves are visited in increasing particle order."""
+    node = 1
+    while True:
+        reach = SUPPORT * max(h_q, node_hmax[node])
+        if _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
+            if node < n_leaves:
+                node = 2 * node
+                continue
+            first = (node - n_leaves) * LEAF_SIZE
+            for j in range(first, min(first + LEAF_SIZE, n)):
+                if j == skip:
+                    continue
+                d0 = q0 - xs[j, 0]
+                d1 = q1 - xs[j, 1]
+                d2 = q2 - xs[j, 2]
+                rad = SUPPORT * max(h_q, hs[j])
+                if d0 * d0 + d1 * d1 + d2 * d2 < rad * rad:
+                    if count < cap:
+                        out[count] = code_base + j
+                    count += 1
+        while node & 1:  # a right child: its parent's subtree is done
+            node >>= 1
+        if node == 0:
+            return count
+        node += 1
+
+
+@njit(cache=True, parallel=True)
+def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, axes, cap, scratch, counts):
+    """Neighbour codes of every sorted real i into scratch[i, :cap]; counts[i] may exceed cap
+    (then the caller enlarges cap and calls again). Code j < n: real j; code t n + s: the image
+    of real s under reflection t (bit b of t flips axis axes[b])."""
+    n_images = 1 << axes.shape[0]
+    reach_all = SUPPORT * node_hmax[1]
+    for i in prange(n):
+        reach_i = max(SUPPORT * hs[i], reach_all)
+        c = _query(xs[i, 0], xs[i, 1], xs[i, 2], hs[i], i, 0, xs, hs, n, n_leaves,
+                   node_lo, node_hi, node_hmax, scratch[i], 0, cap)  # fmt: skip
+        for t in range(1, n_images):
+            q0 = xs[i, 0]
+            q1 = xs[i, 1]
+            q2 = xs[i, 2]
+            near = True
+            for b in range(axes.shape[0]):
+                if t & (1 << b):
+                    a = axes[b]
+                    near = near and abs(xs[i, a]) < reach_i
+                    if a == 0:
+                        q0 = -q0
+                    elif a == 1:
+                        q1 = -q1
+                    else:
+                        q2 = -q2
+            if near:
+                c = _query(q0, q1, q2, hs[i], -1, t * n, xs, hs, n, n_leaves,
+                           node_lo, node_hi, node_hmax, scratch[i], c, cap)  # fmt: skip
+        counts[i] = c
+    worst = 0
+    for i in range(n):
+        worst = max(worst, counts[i])
+    return worst
+
+
+@njit(cache=True, parallel=True)
+def number_ghosts(n, n_images, scratch, counts, ghost_id, ghost_src, ghost_refl):
+    """Give every image some real particle needs a ghost index, ordered by reflection then
+    source; returns the ghost count. ghost_id[(t - 1) n + s] is the index of image (t, s)."""
+    m = (n_images - 1) * n
+    for c in range(m):
+        ghost_id[c] = -1
+    if m == 0:
+        return 0
+    for i in prange(n):
+        for k in range(counts[i]):
+            code = scratch[i, k]
+            if code >= n:
+                ghost_id[code - n] = 0  # many threads may mark the same image: same value
+    g = 0
+    for c in range(m):
+        if ghost_id[c] == 0:
+            ghost_id[c] = g
+            ghost_src[g] = c % n
+            ghost_refl[g] = c // n + 1
+            g += 1
+    return g
+
+
+@njit(cache=True, parallel=True)
+def compact_pairs(n, scratch, counts, ghost_id, start, idx):
+    """CSR lists from the scratch codes; images become n + their ghost index."""
+    start[0] = 0
+    for i in range(n):
+        start[i + 1] = start[i] + counts[i]
+    for i in prange(n):
+        s = start[i]
+        for k in range(counts[i]):
+            code = scratch[i, k]
+            idx[s + k] = code if code < n else n + ghost_id[code - n]
+
+
+def find_neighbors(x, h, n_real, n_all, dim):
+    """CSR neighbour lists (start, idx) of the first n_real of n_all given particles (the rest
+    are searched, not searching), in the given indexing; for tests and tools. The solver uses
+    the sorted, workspace-based path in `solver.evaluate`."""
+    n_all = int(n_all)
+    keys = np.empty(n_all, np.int64)
+    perm = np.empty(n_all, np.int64)
+    morton_keys(x, n_all, dim, keys)
+    radix_argsort(
+        keys, n_all, perm, np.empty(n_all, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64)
+    )
+    xs, hs = x[perm], h[perm]
+    leaves = tree_leaves(n_all)
+    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
+    build_tree(xs, hs, n_all, leaves, lo, hi, hmax)
+    rank = np.empty(n_all, np.int64)
+    rank[perm] = np.arange(n_all)
+    queries = rank[:n_real]
+    return _lists_for(xs, hs, n_all, leaves, lo, hi, hmax, queries, perm)
+
+
+@njit(cache=True)
+def _lists_for(xs, hs, n, n_leaves, lo, hi, hmax, queries, perm):
+    nq = queries.shape[0]
+    counts = np.zeros(nq, np.int64)
+    buf = np.empty(n, np.int64)
+    lists = []
+    for q in range(nq):
+        i = queries[q]
+        c = _query(xs[i, 0], xs[i, 1], xs[i, 2], hs[i], i, 0, xs, hs, n, n_leaves, lo, hi,
+                   hmax, buf, 0, n)  # fmt: skip
+        counts[q] = c
+        lists.append(np.sort(perm[buf[:c]]))
+    start = np.zeros(nq + 1, np.int64)
+    start[1:] = np.cumsum(counts)
+    idx = np.empty(start[nq], np.int64)
+    for q in range(nq):
+        idx[start[q] : start[q + 1]] = lists[q]
     return start, idx
 
 

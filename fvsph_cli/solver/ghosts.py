@@ -1,62 +1,42 @@
 """Mirror ghost particles for symmetry planes through the origin (DESIGN §4.2).
 
-A ghost is the image of a particle close to a plane x_a = 0: position and normal velocity
-reflected, scalars copied. With several planes the images of images fill the corners. Ghosts are
-rebuilt every step and are never written as particles.
+A ghost is the image of a real particle under a reflection t (bit b of t flips axis axes[b]):
+position and normal velocity reflected, scalars copied. With several planes the images of
+images fill the corners. Only images within 2 max(h_i, h_s) of some real particle i are made
+(`neighbors.gather_pairs` finds them); ghosts are rebuilt every step and never written out.
 """
 
-import numpy as np
-from numba import njit
-
-from fvsph_cli.kernels import SUPPORT
+from numba import njit, prange
 
 
 @njit(cache=True)
-def ghost_sources(x, h, n_real, axes):
-    """Indices of the source particle and the reflection mask of every ghost.
-
-    A particle within 2 h_max of a plane gets an image across it. Returns (src, flip) with
-    flip[g, a] = -1.0 where ghost g is reflected across axis a, else 1.0.
-    """
-    reach = SUPPORT * h[:n_real].max()
-    n_axes = axes.shape[0]
-    # images of images: each plane doubles the candidate set
-    src = np.arange(n_real)
-    flip = np.ones((n_real, 3))
-    n_ghost_start = n_real
-    all_src = src
-    all_flip = flip
-    for k in range(n_axes):
-        a = axes[k]
-        cnt = 0
-        n_now = all_src.shape[0]
-        for g in range(n_now):
-            if abs(x[all_src[g], a]) < reach:
-                cnt += 1
-        new_src = np.empty(n_now + cnt, dtype=np.int64)
-        new_flip = np.empty((n_now + cnt, 3))
-        new_src[:n_now] = all_src
-        new_flip[:n_now] = all_flip
-        w = n_now
-        for g in range(n_now):
-            if abs(x[all_src[g], a]) < reach:
-                new_src[w] = all_src[g]
-                new_flip[w] = all_flip[g]
-                new_flip[w, a] = -1.0
-                w += 1
-        all_src = new_src
-        all_flip = new_flip
-    return all_src[n_ghost_start:].copy(), all_flip[n_ghost_start:].copy()
+def reflection_signs(t, axes):
+    """(s0, s1, s2): -1.0 on the axes reflection t flips, else 1.0."""
+    s0 = s1 = s2 = 1.0
+    for b in range(axes.shape[0]):
+        if t & (1 << b):
+            if axes[b] == 0:
+                s0 = -1.0
+            elif axes[b] == 1:
+                s1 = -1.0
+            else:
+                s2 = -1.0
+    return s0, s1, s2
 
 
-@njit(cache=True)
-def fill_ghosts(n_real, src, flip, x, v, scalars):
-    """Write ghost entries (rows n_real...) of x, v and every scalar array in `scalars` (2D)."""
-    for g in range(src.shape[0]):
-        s = src[g]
+@njit(cache=True, parallel=True)
+def fill_ghosts(n_real, n_ghost, ghost_src, ghost_refl, axes, x, v, scalars):
+    """Write ghost rows n_real ... n_real + n_ghost - 1 of x, v and of every row of `scalars`
+    (a 2D array, one quantity per row) from their source particles."""
+    for g in prange(n_ghost):
+        s = ghost_src[g]
         t = n_real + g
-        for a in range(3):
-            x[t, a] = flip[g, a] * x[s, a]
-            v[t, a] = flip[g, a] * v[s, a]
+        s0, s1, s2 = reflection_signs(ghost_refl[g], axes)
+        x[t, 0] = s0 * x[s, 0]
+        x[t, 1] = s1 * x[s, 1]
+        x[t, 2] = s2 * x[s, 2]
+        v[t, 0] = s0 * v[s, 0]
+        v[t, 1] = s1 * v[s, 1]
+        v[t, 2] = s2 * v[s, 2]
         for k in range(scalars.shape[0]):
             scalars[k, t] = scalars[k, s]

@@ -1,43 +1,109 @@
 """Leapfrog in kick-drift-kick form (the seed's leapfrog, written so that a step needs only the
-state and the rates at its start: exactly what a checkpoint stores)."""
+state and the rates at its start: exactly what a checkpoint stores). The state is updated in
+place; the half-step values live in buffers reused from step to step."""
 
 from collections.abc import Callable
 
 import numpy as np
+from numba import njit, prange
 
 from fvsph_cli.solver.state import State
 
-SCALARS = (("rho", "drho"), ("u", "du"), ("h", "dh"))
+FIELDS = ("x", "v", "rho", "u", "h")  # checked for non-finite values, in this order
+HEALTH_OK = 0
+# health codes: 1 + k non-finite FIELDS[k]; 6 non-positive rho, 7 non-positive h; 8 collapsed h
+NON_POSITIVE_RHO, NON_POSITIVE_H, COLLAPSED_H = 6, 7, 8
+
+
+@njit(cache=True, parallel=True)
+def kick_drift(dt, x, v, acc, rho, drho, u, du, h, dh, v_half, scal_half):
+    """Half kick, full drift, and the predicted end-of-step v, rho, u, h for the evaluation."""
+    half = 0.5 * dt
+    for i in prange(x.shape[0]):
+        for a in range(3):
+            vh = v[i, a] + half * acc[i, a]
+            v_half[i, a] = vh
+            x[i, a] += dt * vh
+            v[i, a] = vh + half * acc[i, a]
+        r = rho[i] + half * drho[i]
+        e = u[i] + half * du[i]
+        s = h[i] + half * dh[i]
+        scal_half[0, i] = r
+        scal_half[1, i] = e
+        scal_half[2, i] = s
+        rho[i] = r + half * drho[i]
+        u[i] = e + half * du[i]
+        h[i] = s + half * dh[i]
+
+
+@njit(cache=True, parallel=True)
+def kick(dt, v, acc, rho, drho, u, du, h, dh, v_half, scal_half):
+    """Second half kick with the rates at the end of the step."""
+    half = 0.5 * dt
+    for i in prange(v.shape[0]):
+        for a in range(3):
+            v[i, a] = v_half[i, a] + half * acc[i, a]
+        rho[i] = scal_half[0, i] + half * drho[i]
+        u[i] = scal_half[1, i] + half * du[i]
+        h[i] = scal_half[2, i] + half * dh[i]
 
 
 def leapfrog_step(state: State, dt: float, evaluate: Callable[[State], dict]) -> dict:
     """Advance the state by dt; `evaluate` fills the rates at the state it is given."""
-    half = 0.5 * dt
-    v_half = state.v + half * state.acc
-    scal_half = {q: getattr(state, q) + half * getattr(state, r) for q, r in SCALARS}
-    state.x += dt * v_half
-    # predicted end-of-step values for the rate evaluation
-    state.v = v_half + half * state.acc
-    for q, r in SCALARS:
-        setattr(state, q, scal_half[q] + half * getattr(state, r))
+    ws = getattr(evaluate, "ws", None)
+    if ws is not None:
+        v_half = ws.get("v_half", state.n, width=3)
+        scal_half = ws.get("scal_half", 3 * state.n).reshape(3, state.n)
+    else:
+        v_half, scal_half = np.empty((state.n, 3)), np.empty((3, state.n))
+    s = state
+    kick_drift(dt, s.x, s.v, s.acc, s.rho, s.drho, s.u, s.du, s.h, s.dh, v_half, scal_half)
     state.t += dt
     info = evaluate(state)
-    state.v = v_half + half * state.acc
-    for q, r in SCALARS:
-        setattr(state, q, scal_half[q] + half * getattr(state, r))
+    kick(dt, s.v, s.acc, s.rho, s.drho, s.u, s.du, s.h, s.dh, v_half, scal_half)
     state.step += 1
     return info
 
 
-def first_bad(state: State) -> tuple[str, np.ndarray] | None:
-    """The failure a state shows, if any: (reason, offending particle ids)."""
-    for name in ("x", "v", "rho", "u", "h"):
+@njit(cache=True)
+def health(x, v, rho, u, h, h_initial, collapse):
+    """The first failure a state shows, as a code (HEALTH_OK if none): non-finite values in
+    FIELDS order, then non-positive rho, h, then h below `collapse` times its initial value."""
+    bad = np.zeros(9, np.bool_)
+    for i in range(rho.shape[0]):
+        for a in range(3):
+            if not np.isfinite(x[i, a]):
+                bad[1] = True
+            if not np.isfinite(v[i, a]):
+                bad[2] = True
+        bad[3] |= not np.isfinite(rho[i])
+        bad[4] |= not np.isfinite(u[i])
+        bad[5] |= not np.isfinite(h[i])
+        bad[6] |= rho[i] <= 0.0
+        bad[7] |= h[i] <= 0.0
+        bad[8] |= h[i] < collapse * h_initial[i]
+    for code in range(1, 9):
+        if bad[code]:
+            return code
+    return HEALTH_OK
+
+
+def offenders(state: State, code: int, collapse: float) -> tuple[str, np.ndarray]:
+    """Reason and particle ids for a health code (runs only when a run fails)."""
+    if code <= len(FIELDS):
+        name = FIELDS[code - 1]
         arr = getattr(state, name)
         bad = ~np.isfinite(arr) if arr.ndim == 1 else ~np.isfinite(arr).all(axis=1)
-        if bad.any():
-            return f"non-finite {name}", state.ids[bad]
-    for name in ("rho", "h"):
-        bad = getattr(state, name) <= 0.0
-        if bad.any():
-            return f"non-positive {name}", state.ids[bad]
-    return None
+        return f"non-finite {name}", state.ids[bad]
+    if code in (NON_POSITIVE_RHO, NON_POSITIVE_H):
+        name = "rho" if code == NON_POSITIVE_RHO else "h"
+        return f"non-positive {name}", state.ids[getattr(state, name) <= 0.0]
+    collapsed = state.h < collapse * state.h_initial
+    return f"h collapsed below {collapse:g} of its initial value", state.ids[collapsed]
+
+
+def first_bad(state: State, collapse: float = 0.0) -> tuple[str, np.ndarray] | None:
+    """The failure a state shows, if any: (reason, offending particle ids)."""
+    s = state
+    code = health(s.x, s.v, s.rho, s.u, s.h, s.h_initial, collapse)
+    return None if code == HEALTH_OK else offenders(state, code, collapse)

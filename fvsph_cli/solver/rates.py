@@ -16,7 +16,6 @@ Methods:
 
 import math
 
-import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.kernels import kernel_dwdh, kernel_dwdr
@@ -100,17 +99,16 @@ def _coupled_sweep(dim, n_real, x, rho, h, m, start, idx, d0, hdot, d_new):
 
 @njit(cache=True)
 def solve_coupled_density(
-    dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, tol, max_iter, drho
+    dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, tol, max_iter, drho, hdot, d, d_new
 ):
     """Solve seed eqs. 11 and 14 together by iteration, starting from the standard estimate.
 
-    Returns (iterations, relative change at the last sweep, particle of the largest change).
-    Converged when max|d_new - d| <= tol * max|d|.
+    hdot (n_all), d and d_new (n_real) are work arrays. Returns (iterations, relative change at
+    the last sweep, particle of the largest change). Converged when
+    max|d_new - d| <= tol * max|d|.
     """
-    n_all = rho.shape[0]
-    hdot = np.zeros(n_all)
-    d = d0[:n_real].copy()
-    d_new = np.empty(n_real)
+    for i in range(n_real):
+        d[i] = d0[i]
     change = 0.0
     it = 0
     worst = 0
@@ -130,7 +128,8 @@ def solve_coupled_density(
         change = diff / scale if scale > 0.0 else 0.0
         if change <= tol:
             break
-    drho[:n_real] = d
+    for i in range(n_real):
+        drho[i] = d[i]
     return it, change, worst
 
 
@@ -220,74 +219,49 @@ def _force_pass(
         mu_max[i] = mu_i
 
 
-def compute_rates(method: int, dim: int, n_real: int, arrays: dict, nbr, params: dict) -> dict:
-    """Evaluate all rates; `arrays` holds the extended (real + ghost) particle arrays.
+@njit(cache=True)
+def _close_consistent(n_real, f, g_own, drho):
+    """eqs. 11 + 14 with the kernel at h_i close in one step: drho_i = f_i g_own_i."""
+    for i in range(n_real):
+        drho[i] = f[i] * g_own[i]
 
-    Fills arrays["acc"], ["drho"], ["du"], ["dh"], ["mu_max"], ["f"]; returns iteration info.
+
+@njit(cache=True)
+def _copy(n, src, dst):
+    for i in range(n):
+        dst[i] = src[i]
+
+
+def compute_rates(method: int, dim: int, n_real: int, arrays: dict, nbr, params: dict) -> dict:
+    """Evaluate all rates; `arrays` holds the extended (real + ghost) particle arrays and the
+    work arrays d0, divv, g_own, hdot, d_iter, d_new (all of length n_all).
+
+    Fills arrays["acc"], ["drho"], ["du"], ["mu_max"], ["f"]; returns iteration info.
     """
     start, idx = nbr
     x, v, rho, u, h, m = (arrays[k] for k in ("x", "v", "rho", "u", "h", "m"))
     ghost_src = arrays["ghost_src"]
-    n_all = rho.shape[0]
-    d0 = np.zeros(n_all)
-    divv = np.zeros(n_all)
-    f = arrays["f"]
-    g_own = np.zeros(n_all)
+    d0, divv, f, g_own = (arrays[k] for k in ("d0", "divv", "f", "g_own"))
     _continuity_pass(method, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own)
     _copy_to_ghosts(divv, n_real, ghost_src)
     info = {"iterations": 0, "change": 0.0, "worst": 0}
     drho = arrays["drho"]
     if method == STANDARD:
-        drho[:n_real] = d0[:n_real]
-        drho_energy = d0
+        _copy(n_real, d0, drho)
     elif method == FVSPH_LITERAL:
         it, change, worst = solve_coupled_density(
-            dim,
-            n_real,
-            x,
-            rho,
-            h,
-            m,
-            start,
-            idx,
-            d0,
-            ghost_src,
-            params["tolerance"],
-            params["max_iterations"],
-            drho,
-        )
+            dim, n_real, x, rho, h, m, start, idx, d0, ghost_src,
+            params["tolerance"], params["max_iterations"],
+            drho, arrays["hdot"], arrays["d_iter"], arrays["d_new"],
+        )  # fmt: skip
         info = {"iterations": it, "change": change, "worst": worst}
-        drho_energy = drho
     else:
-        # eqs. 11 + 14 with the kernel at h_i close in one step: drho_i = f_i * g_own_i
-        drho[:n_real] = f[:n_real] * g_own[:n_real]
-        drho_energy = drho
+        _close_consistent(n_real, f, g_own, drho)
         info = {"iterations": 1, "change": 0.0, "worst": 0}
     _copy_to_ghosts(f, n_real, ghost_src)
     _force_pass(
-        method,
-        dim,
-        n_real,
-        x,
-        v,
-        rho,
-        u,
-        h,
-        m,
-        arrays["p"],
-        arrays["cs"],
-        f,
-        divv,
-        start,
-        idx,
-        params["alpha"],
-        params["beta"],
-        params["g1"],
-        params["g2"],
-        drho_energy,
-        arrays["acc"],
-        arrays["du"],
-        arrays["mu_max"],
-    )
-    arrays["dh"][:n_real] = -h[:n_real] * drho[:n_real] / (dim * rho[:n_real])  # seed eq. 14
+        method, dim, n_real, x, v, rho, u, h, m, arrays["p"], arrays["cs"], f, divv, start, idx,
+        params["alpha"], params["beta"], params["g1"], params["g2"],
+        drho, arrays["acc"], arrays["du"], arrays["mu_max"],
+    )  # fmt: skip
     return info

@@ -6,24 +6,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fvsph_cli.burn import update_burn
-from fvsph_cli.neighbors import find_neighbors
-from fvsph_cli.solver.ghosts import ghost_sources
+from fvsph_cli.solver.evaluate import Evaluator, method_code
 from fvsph_cli.solver.integrate import first_bad, leapfrog_step
-from fvsph_cli.solver.rates import METHOD_CODES, compute_rates
 from fvsph_cli.solver.state import State
 from fvsph_cli.solver.timestep import time_step
 
 log = logging.getLogger("fvsph")
-AXES = {"x": 0, "y": 1, "z": 2}
-GHOSTED_SCALARS = ("rho", "u", "h", "m", "p", "cs")
-
-
-def method_code(solver: dict) -> int:
-    """Integer code of the case's method (fvsph has a consistent and the seed's literal form)."""
-    if solver["method"] == "fvsph" and solver["fvsph"]["form"] == "literal":
-        return METHOD_CODES["fvsph_literal"]
-    return METHOD_CODES[solver["method"]]
+__all__ = ["Evaluator", "Run", "Failure", "Stats", "method_code", "next_dt", "output_times"]
 
 
 @dataclass
@@ -35,68 +24,6 @@ class Stats:
     non_converged_steps: int = 0
     dt_min: float = np.inf
     dt_max: float = 0.0
-
-
-class Evaluator:
-    """Evaluates the rates of a state: burn, EOS, ghosts, neighbours, method rates."""
-
-    def __init__(self, case: dict):
-        solver = case["solver"]
-        self.method = method_code(solver)
-        self.axes = np.array([AXES[a] for a in case["domain"]["symmetry"]], dtype=np.int64)
-        self.params = {
-            "alpha": solver["viscosity"]["alpha"],
-            "beta": solver["viscosity"]["beta"],
-            "g1": solver["heat"]["g1"],
-            "g2": solver["heat"]["g2"],
-            "tolerance": solver["fvsph"]["tolerance"],
-            "max_iterations": solver["fvsph"]["max_iterations"],
-        }
-        self.volumetric_burn = bool(case["burn"]["volumetric"])
-
-    def extended(self, state: State) -> dict:
-        """Real particles followed by their mirror ghosts."""
-        n = state.n
-        if self.axes.shape[0]:
-            src, flip = ghost_sources(state.x, state.h, n, self.axes)
-        else:
-            src, flip = np.zeros(0, np.int64), np.ones((0, 3))
-        arrays = {
-            "x": np.concatenate([state.x, state.x[src] * flip]),
-            "v": np.concatenate([state.v, state.v[src] * flip]),
-            "ghost_src": src,
-        }
-        for name in GHOSTED_SCALARS:
-            arr = getattr(state, name)
-            arrays[name] = np.concatenate([arr, arr[src]])
-        n_all = n + src.shape[0]
-        arrays["f"] = np.ones(n_all)
-        arrays["acc"] = np.zeros((n, 3))
-        for name in ("drho", "du", "dh", "mu_max"):
-            arrays[name] = np.zeros(n_all)
-        return arrays
-
-    def __call__(self, state: State) -> dict:
-        update_burn(
-            state.t,
-            state.t_light,
-            state.ramp_time,
-            state.lam,
-            state.rho,
-            state.rho0,
-            state.rho_cj,
-            self.volumetric_burn,
-        )
-        state.update_eos()
-        arrays = self.extended(state)
-        n = state.n
-        nbr = find_neighbors(arrays["x"], arrays["h"], n, arrays["x"].shape[0], state.dim)
-        info = compute_rates(self.method, state.dim, n, arrays, nbr, self.params)
-        state.acc = arrays["acc"]
-        for name in ("drho", "du", "dh", "mu_max", "f"):
-            setattr(state, name, arrays[name][:n].copy())
-        info["mean_neighbours"] = nbr[1].shape[0] / max(n, 1)
-        return info
 
 
 def next_dt(state: State, case: dict) -> tuple[float, int]:
@@ -201,14 +128,9 @@ class Run:
     def check_state(self, info: dict) -> None:
         """Failure detection after every step; raises Failure."""
         state = self.state
-        bad = first_bad(state)
+        bad = first_bad(state, H_COLLAPSE)
         if bad is not None:
             raise Failure(bad[0], bad[1])
-        collapsed = state.h < H_COLLAPSE * state.h_initial
-        if collapsed.any():
-            raise Failure(
-                f"h collapsed below {H_COLLAPSE:g} of its initial value", state.ids[collapsed]
-            )
         params = self.evaluate.params
         if info["iterations"] >= params["max_iterations"] and info["change"] > params["tolerance"]:
             self.stats.non_converged_steps += 1

@@ -1,25 +1,93 @@
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from fvsph_cli.case import load_case
-from fvsph_cli.solver.ghosts import ghost_sources
-from fvsph_cli.solver.run import Evaluator
+from fvsph_cli.neighbors import (
+    RADIX_BUCKETS,
+    build_tree,
+    compact_pairs,
+    find_neighbors_brute,
+    gather_pairs,
+    morton_keys,
+    number_ghosts,
+    radix_argsort,
+    tree_leaves,
+)
+from fvsph_cli.solver.evaluate import Evaluator
+from fvsph_cli.solver.ghosts import reflection_signs
 from fvsph_cli.solver.state import build_state
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
 
 
+def _tree_pairs(x, h, axes, dim):
+    """The solver's pipeline on bare arrays: sort, tree, pairs with images, ghosts, CSR."""
+    n = x.shape[0]
+    keys, perm = np.empty(n, np.int64), np.empty(n, np.int64)
+    morton_keys(x, n, dim, keys)
+    radix_argsort(keys, n, perm, np.empty(n, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64))
+    xs, hs = x[perm].copy(), h[perm].copy()
+    leaves = tree_leaves(n)
+    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
+    build_tree(xs, hs, n, leaves, lo, hi, hmax)
+    n_images = 1 << axes.shape[0]
+    cap = n * n_images
+    scratch, counts = np.empty((n, cap), np.int32), np.empty(n, np.int64)
+    gather_pairs(xs, hs, n, leaves, lo, hi, hmax, axes, cap, scratch, counts)
+    m = (n_images - 1) * n
+    ghost_id, src, refl = np.empty(m, np.int64), np.empty(m, np.int64), np.empty(m, np.int64)
+    n_ghost = number_ghosts(n, n_images, scratch, counts, ghost_id, src, refl)
+    start, idx = np.empty(n + 1, np.int64), np.empty(int(counts.sum()), np.int32)
+    compact_pairs(n, scratch, counts, ghost_id, start, idx)
+    return perm, start, idx, src[:n_ghost], refl[:n_ghost]
+
+
+def _as_images(perm, start, idx, src, refl):
+    """Every list as the set of (reflection, original source) in the caller's indexing."""
+    n = perm.shape[0]
+    lists = {}
+    for i in range(n):
+        row = idx[start[i] : start[i + 1]]
+        assert np.all(np.diff(row) > 0)  # sorted by extended index, no duplicates
+        lists[int(perm[i])] = {
+            (0, int(perm[j])) if j < n else (int(refl[j - n]), int(perm[src[j - n]])) for j in row
+        }
+    return lists
+
+
 def test_ghosts_of_two_planes_fill_the_corner():
-    x = np.array([[0.1, 0.2, 0.0], [0.1, 5.0, 0.0], [3.0, 3.0, 0.0]])
+    x = np.array([[0.1, 0.15, 0.0], [0.1, 5.0, 0.0], [3.0, 3.0, 0.0]])
     h = np.full(3, 0.2)
-    src, flip = ghost_sources(x, h, 3, np.array([0, 1]))
-    # particle 0 is within 2h = 0.4 of both planes: images across x, across y and the corner;
-    # particle 1 is near x = 0 only, particle 2 near neither
-    images = sorted(
-        (int(s), tuple(float(v) for v in f[:2])) for s, f in zip(src, flip, strict=True)
-    )
-    assert images == [(0, (-1.0, -1.0)), (0, (-1.0, 1.0)), (0, (1.0, -1.0)), (1, (-1.0, 1.0))]
+    perm, start, idx, src, refl = _tree_pairs(x, h, np.array([0, 1]), 2)
+    # particle 0 is within 2h = 0.4 of both planes: images across x (t=1), y (t=2) and the
+    # corner (t=3); particle 1 is near x = 0 only, particle 2 near neither
+    images = sorted((int(t), int(perm[s])) for s, t in zip(src, refl, strict=True))
+    assert images == [(1, 0), (1, 1), (2, 0), (3, 0)]
+    assert [reflection_signs(t, np.array([0, 1]))[:2] for t, _ in images] == [
+        (-1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize(("dim", "planes"), [(1, "x"), (2, "xy"), (3, "xz"), (3, "xyz")])
+def test_mirror_images_match_brute_force_over_explicit_mirror_particles(dim, planes):
+    rng = np.random.default_rng(11 * dim + len(planes))
+    n = 700
+    x = np.zeros((n, 3))
+    x[:, :dim] = rng.random((n, dim))
+    h = n ** (-1.0 / dim) * (0.8 + 2.5 * rng.random(n) ** 4)
+    axes = np.array(["xyz".index(a) for a in planes], np.int64)
+    got = _as_images(*_tree_pairs(x, h, axes, dim))
+    # brute force: all 2^k images of all particles appended as ordinary particles
+    images = [(t, s) for t in range(1 << axes.shape[0]) for s in range(n)]
+    x_all = np.array([np.array(reflection_signs(t, axes)) * x[s] for t, s in images])
+    h_all = np.array([h[s] for _, s in images])
+    start, idx = find_neighbors_brute(x_all, h_all, n, x_all.shape[0], dim)
+    want = {i: {images[j] for j in idx[start[i] : start[i + 1]]} for i in range(n)}
+    assert got == want
+    # not vacuous: every reflection, corners included, supplies some neighbour
+    assert {t for row in got.values() for t, _ in row} == set(range(1 << axes.shape[0]))
 
 
 def test_extended_arrays_reflect_position_and_normal_velocity():
@@ -27,10 +95,12 @@ def test_extended_arrays_reflect_position_and_normal_velocity():
     state = build_state(case)
     state.v[:, 0] = np.linspace(-100.0, 100.0, state.n)
     ev = Evaluator(case)
-    arrays = ev.extended(state)
-    src = arrays["ghost_src"]
+    arrays, _, perm = ev.extended(state)
+    src = perm[arrays["ghost_src"]]  # ghost sources in state order
     assert src.shape[0] > 0
+    assert np.all(arrays["ghost_refl"] == 1)
     g = slice(state.n, None)
+    assert np.array_equal(arrays["x"][: state.n], state.x[perm])
     assert np.allclose(arrays["x"][g, 0], -state.x[src, 0])
     assert np.allclose(arrays["v"][g, 0], -state.v[src, 0])
     assert np.allclose(arrays["rho"][g], state.rho[src])
