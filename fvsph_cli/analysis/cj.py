@@ -14,7 +14,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import brentq, minimize_scalar
 
 
 @dataclass(frozen=True)
@@ -126,20 +125,51 @@ def _state_on_hugoniot(jwl: JWL, V: float) -> CJState:
     return CJState(D=D, p=p, rho=rho, u=u, c=c)
 
 
+GOLDEN = 0.5 * (3.0 - 5.0**0.5)  # golden-section fraction
+
+
+def golden_minimum(f, lo: float, hi: float, xatol: float) -> float:
+    """Minimiser of a unimodal f on [lo, hi] to within xatol (golden-section search; no scipy
+    here: importing scipy.optimize would double the start-up of a short run)."""
+    a, b = lo, hi
+    x1, x2 = a + GOLDEN * (b - a), b - GOLDEN * (b - a)
+    f1, f2 = f(x1), f(x2)
+    while b - a > xatol:
+        if f1 <= f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = a + GOLDEN * (b - a)
+            f1 = f(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = b - GOLDEN * (b - a)
+            f2 = f(x2)
+    return 0.5 * (a + b)
+
+
+def bisect_root(f, lo: float, hi: float) -> float:
+    """Root of f in [lo, hi], f(lo) f(hi) < 0, by bisection down to adjacent floats."""
+    f_lo = f(lo)
+    while True:
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            return mid
+        f_mid = f(mid)
+        if f_mid == 0.0:
+            return mid
+        if (f_mid < 0.0) == (f_lo < 0.0):
+            lo, f_lo = mid, f_mid
+        else:
+            hi = mid
+
+
 def cj_jwl(jwl: JWL) -> CJState:
     """CJ point of the JWL products: Rayleigh line from (V = 1, p = 0) tangent to the Hugoniot.
 
-    The tangency is the minimum of the Rayleigh speed D(V) along the Hugoniot (located with a
-    bounded Brent search on V in (0.5, 0.99)), polished with brentq on the equivalent sonic
+    The tangency is the minimum of the Rayleigh speed D(V) along the Hugoniot (located by a
+    golden-section search on V in (0.5, 0.99)), polished by bisection on the equivalent sonic
     condition u + c = D. Returns that minimal D, not the case's programmed-burn D.
     """
-    res = minimize_scalar(
-        lambda V: _rayleigh_speed(jwl, V),
-        bounds=(0.5, 0.99),
-        method="bounded",
-        options={"xatol": 1e-10},
-    )
-    V_min = float(res.x)
+    V_min = golden_minimum(lambda V: _rayleigh_speed(jwl, V), 0.5, 0.99, 1e-10)
 
     def sonic(V: float) -> float:
         s = _state_on_hugoniot(jwl, V)
@@ -147,7 +177,7 @@ def cj_jwl(jwl: JWL) -> CJState:
 
     lo, hi = max(0.5, V_min - 0.01), min(0.99, V_min + 0.01)
     if sonic(lo) * sonic(hi) < 0.0:
-        V_min = brentq(sonic, lo, hi, xtol=1e-15, rtol=1e-15)
+        V_min = bisect_root(sonic, lo, hi)
     return _state_on_hugoniot(jwl, V_min)
 
 

@@ -5,7 +5,6 @@ dies still opens."""
 import os
 from pathlib import Path
 
-import meshio
 import numpy as np
 
 from fvsph_cli.io.snapshot import snapshot_fields
@@ -93,6 +92,8 @@ class ParaViewIndex:
 
     @staticmethod
     def _write_vtu(path: Path, fields: dict[str, np.ndarray]) -> None:
+        import meshio  # only VTU output needs it, and it costs a short run 0.2 s to import
+
         n = fields["position"].shape[0]
         cells = [("vertex", np.arange(n, dtype=np.int64).reshape(-1, 1))]
         point_data = {k: v for k, v in fields.items() if k != "position"}
