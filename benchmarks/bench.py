@@ -6,7 +6,7 @@ cancel), for the Sedov blast, the shaped charge (full and quarter) and the 1D sl
 
 Prints one table: particles, mean neighbours, threads, marginal seconds per step,
 particle-steps/s, pair interactions/s (particles x mean neighbours per step), peak memory per
-particle, and the cold (empty Numba cache) and warm start-up of the command line. With
+particle, and the cold (empty Numba cache) and warm wall time of a whole slab run. With
 --pysph and .venv-pysph/ installed (pip install pysph==1.0b2 there), it also runs
 benchmarks/pysph_sedov.py on the same Sedov problem and prints the ratio.
 """
@@ -99,16 +99,19 @@ def scaling(threads: int) -> None:
 
 
 def startup() -> dict:
-    """Wall time of `fvsph check` on the slab with an empty and with a warm Numba cache."""
-    cmd = [sys.executable, "-m", "fvsph_cli.cli", "check", str(ROOT / "cases/tnt_slab_1d.toml")]
-    for cache in (ROOT / "fvsph_cli").rglob("*.nb[ic]"):
-        cache.unlink()
-    t0 = time.perf_counter()
-    subprocess.run(cmd, capture_output=True, check=True)
-    cold = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    subprocess.run(cmd, capture_output=True, check=True)
-    return {"cold_s": cold, "warm_s": time.perf_counter() - t0}
+    """Wall time of a whole `fvsph run cases/tnt_slab_1d.toml` (a fresh process) with an empty
+    Numba cache (a new NUMBA_CACHE_DIR, so the checkout's cache is left alone), then the median
+    of three warm runs."""
+    with tempfile.TemporaryDirectory(prefix="fvsph-bench-") as tmp:
+        cmd = [sys.executable, "-m", "fvsph_cli.cli", "run", str(ROOT / "cases/tnt_slab_1d.toml"),
+               "-o", str(Path(tmp) / "slab"), "-q"]  # fmt: skip
+        env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba-cache"))
+        walls = []
+        for _ in range(4):
+            t0 = time.perf_counter()
+            subprocess.run(cmd, capture_output=True, check=True, env=env)
+            walls.append(time.perf_counter() - t0)
+    return {"cold_s": walls[0], "warm_s": sorted(walls[1:])[1]}
 
 
 def pysph(n: int) -> dict | None:
@@ -158,8 +161,8 @@ def main() -> None:
     if not args.no_startup:
         s = startup()
         print(
-            f"\nstart-up (`fvsph check cases/tnt_slab_1d.toml`): cold Numba cache "
-            f"{s['cold_s']:.1f} s, warm {s['warm_s']:.1f} s"
+            f"\nwhole run (`fvsph run cases/tnt_slab_1d.toml`, a new process): cold Numba "
+            f"cache {s['cold_s']:.1f} s, warm {s['warm_s']:.2f} s (median of 3)"
         )
     if args.pysph and "sedov_3d (whole cube)" in rows:
         ours = rows["sedov_3d (whole cube)"]
