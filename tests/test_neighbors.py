@@ -12,7 +12,7 @@ def _same(a, b, n_real):
 
 
 @pytest.mark.parametrize("dim", [1, 2, 3])
-def test_cell_list_matches_brute_force_with_varying_h(dim):
+def test_tree_search_matches_brute_force_with_varying_h(dim):
     rng = np.random.default_rng(dim)
     n_all, n_real = 1500, 1200  # the last 300 play the role of ghosts (searched, not searching)
     x = np.zeros((n_all, 3))
@@ -26,7 +26,7 @@ def test_cell_list_matches_brute_force_with_varying_h(dim):
 
 
 def test_far_spread_particles_still_match():
-    # products expanding into vacuum spread particles far apart: the grid is capped, not huge
+    # products expanding into vacuum spread particles far apart, with very different h
     rng = np.random.default_rng(7)
     x = np.zeros((400, 3))
     x[:300, 0] = rng.random(300) * 0.1
