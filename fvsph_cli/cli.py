@@ -1,7 +1,6 @@
 """The `fvsph` command line (click commands only; no physics here)."""
 
 import json
-import shutil
 import sys
 from pathlib import Path
 
@@ -9,6 +8,7 @@ import click
 
 from fvsph_cli import __version__
 from fvsph_cli.case import CaseError, dump_case, load_case
+from fvsph_cli.io.clear import clear_run
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -38,23 +38,6 @@ def _set_threads(threads: int | None) -> None:
     if not 1 <= threads <= limit:
         _fail_input(f"--threads: must be in [1, {limit}]; got {threads}")
     numba.set_num_threads(threads)
-
-
-def _clear_previous(outdir: Path) -> None:
-    """A new run replaces the snapshots, ParaView files, checkpoints and summary of an earlier
-    run in OUTDIR (the log is appended to)."""
-    for sub in ("snapshots", "vtu"):
-        if (outdir / sub).is_dir():
-            shutil.rmtree(outdir / sub)
-    # an old checkpoint must not be resumed into the new run's snapshots
-    for name in (
-        "particles.xdmf",
-        "particles.pvd",
-        "checkpoint.h5",
-        "checkpoint.prev.h5",
-        "summary.json",
-    ):
-        (outdir / name).unlink(missing_ok=True)
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -88,7 +71,7 @@ def run(case_file, outdir, overrides, threads, max_steps, quiet, verbose) -> Non
     except CaseError as exc:
         _fail_input(f"{case_file}: {exc}" if not exc.source else str(exc))
     outdir = Path(outdir or Path("runs") / Path(case_file).stem)
-    _clear_previous(outdir)
+    clear_run(outdir)
     summary = run_case(
         case,
         dump_case(case),
@@ -117,6 +100,32 @@ def resume(outdir, threads, max_steps, quiet, verbose) -> None:
         _fail_input(str(exc))
     summary = resume_run(Path(outdir), max_steps=max_steps, verbosity=_verbosity(quiet, verbose))
     _exit_for(summary, Path(outdir))
+
+
+@main.command()
+@click.argument("sweep_file", type=click.Path(dir_okay=False))
+@click.option("-o", "--outdir", type=click.Path(file_okay=False),
+              help="Default: the sweep file's outdir, else runs/sweeps/<stem>/.")  # fmt: skip
+@click.option("--workers", type=click.IntRange(min=1), help="Processes (default: cores).")
+@click.option("--threads", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Numba threads per point.")  # fmt: skip
+@click.option("--scheduler", metavar="ADDRESS", help="Run the points on a Dask cluster.")
+def sweep(sweep_file, outdir, workers, threads, scheduler) -> None:
+    """Run every point of SWEEP_FILE (a base case and a grid of overrides) not yet done, and
+    tabulate them in OUTDIR/sweep.csv. Exit 1 if any point failed."""
+    import os
+
+    from fvsph_cli.sweep import load_sweep, run_sweep
+
+    try:
+        plan = load_sweep(sweep_file, outdir)
+        rows = run_sweep(plan, workers or os.cpu_count() or 1, threads, scheduler, click.echo)
+    except CaseError as exc:
+        _fail_input(str(exc))
+    bad = [r["point"] for r in rows if r.get("status") != "done"]
+    click.echo(f"{len(rows)} points, {len(bad)} not done; table: {plan.outdir / 'sweep.csv'}")
+    if bad:
+        sys.exit(EXIT_FAILED)
 
 
 def _times(text: str | None) -> list[float] | None:

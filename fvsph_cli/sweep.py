@@ -1,0 +1,258 @@
+"""`fvsph sweep SWEEP.toml`: a base case and a grid of `--set` overrides, one run per point.
+
+A sweep file:
+
+    base = "tnt_slab_1d.toml"            # the case, relative to the sweep file
+    set = ["output.every = 1e-6"]        # overrides for every point (optional)
+    [grid]                               # key path -> values; the points are the product
+    "solver.method" = ["standard", "fvsph"]
+    "bodies.0.particles" = [32, 64, 128]
+
+Every point runs in its own output directory under the sweep's (named after its overrides,
+e.g. `method=fvsph,particles=64`), in a pool of processes, or on a Dask cluster. A point whose
+directory already holds the summary of a finished run (done or failed) with the same case is
+skipped; one that was cut off resumes from its checkpoint. The table of every point (status,
+cost and the error metrics of `fvsph compare`) goes to `sweep.csv` and `sweep.json`.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import json
+import re
+import time
+import tomllib
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+
+import tomli_w
+
+from fvsph_cli.case import CaseError, dump_case, load_case
+from fvsph_cli.io.clear import clear_run
+
+SWEEP_KEYS = {
+    "base": "path of the base case file, relative to the sweep file",
+    "set": "list of `key.path = value` overrides applied to every point",
+    "grid": "table: key path -> non-empty list of values; the points are their product",
+    "outdir": "output directory of the sweep, relative to the sweep file (default "
+    "runs/sweeps/<sweep file stem>, relative to the working directory)",
+}
+FINISHED = ("done", "failed")  # a point in this state is not run again
+COLUMNS = ("point", "status", "reason", "n_particles", "steps", "wall_s", "mean_neighbours",
+           "energy_error")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Point:
+    name: str
+    values: dict  # grid key -> value
+    overrides: list[str]  # the --set strings of this point (sweep-wide ones first)
+
+
+@dataclass(frozen=True)
+class Sweep:
+    source: Path
+    base: Path
+    outdir: Path
+    grid_keys: list[str]
+    points: list[Point]
+
+
+def toml_value(value) -> str:
+    """A value as the right-hand side of a `--set key=value` override."""
+    return tomli_w.dumps({"v": value}).split("=", 1)[1].strip()
+
+
+def _slug(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9._=+-]+", "-", text).strip("-")
+
+
+def point_names(grid_keys: list[str], combos: list[tuple]) -> list[str]:
+    """Directory names from the overrides: the last part of each key path unless two keys
+    share it, then the whole path."""
+    tails = [k.rsplit(".", 1)[-1] for k in grid_keys]
+    labels = [t if tails.count(t) == 1 else k for k, t in zip(grid_keys, tails, strict=True)]
+    return [
+        ",".join(_slug(f"{lab}={v}") for lab, v in zip(labels, combo, strict=True)) or "base"
+        for combo in combos
+    ]
+
+
+def _error(source: Path, path: str, problem: str, value=None, allowed: str = "") -> CaseError:
+    return CaseError(problem, path, value, allowed, source=str(source))
+
+
+def load_sweep(path: str | Path, outdir: str | Path | None = None) -> Sweep:
+    """Read and check a sweep file, and every point's case (so that a bad value stops the
+    sweep before anything runs). Raises CaseError (exit 2)."""
+    source = Path(path)
+    try:
+        raw = tomllib.loads(source.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise _error(source, "", f"cannot read the sweep file: {exc.strerror or exc}") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise _error(source, "", f"TOML syntax error: {exc}") from exc
+    for key in raw:
+        if key not in SWEEP_KEYS:
+            raise _error(source, key, "unknown key", allowed=", ".join(SWEEP_KEYS))
+    if not isinstance(raw.get("base"), str):
+        raise _error(source, "base", "the base case file (a string) is required", raw.get("base"))
+    fixed = raw.get("set", [])
+    if not isinstance(fixed, list) or not all(isinstance(s, str) for s in fixed):
+        raise _error(source, "set", "must be a list of 'key.path = value' strings", fixed)
+    grid = raw.get("grid", {})
+    if not isinstance(grid, dict):
+        raise _error(source, "grid", "must be a table of key path -> list of values", grid)
+    for key, values in grid.items():
+        if not isinstance(values, list) or not values:
+            raise _error(source, f"grid.{key}", "must be a non-empty list of values", values)
+    base = (source.parent / raw["base"]).resolve()
+    keys = list(grid)
+    combos = list(itertools.product(*(grid[k] for k in keys)))
+    points = []
+    for name, combo in zip(point_names(keys, combos), combos, strict=True):
+        overrides = list(fixed)
+        overrides += [f"{k}={toml_value(v)}" for k, v in zip(keys, combo, strict=True)]
+        try:
+            load_case(base, overrides)
+        except CaseError as exc:
+            raise CaseError(f"point {name}: {exc}", source=str(source)) from None
+        points.append(Point(name, dict(zip(keys, combo, strict=True)), overrides))
+    if outdir is None:
+        outdir = source.parent / raw["outdir"] if "outdir" in raw else None
+    outdir = Path(outdir) if outdir else Path("runs") / "sweeps" / source.stem
+    return Sweep(source, base, outdir, keys, points)
+
+
+def finished(point_dir: Path, case_text: str) -> bool:
+    """The directory holds a finished run of exactly this case."""
+    summary, case_file = point_dir / "summary.json", point_dir / "case.toml"
+    if not (summary.exists() and case_file.exists()):
+        return False
+    try:
+        status = json.loads(summary.read_text()).get("status")
+    except json.JSONDecodeError:
+        return False
+    return status in FINISHED and case_file.read_text() == case_text
+
+
+def point_row(point_dir: Path) -> dict:
+    """Status, cost and error metrics of a finished point (one flat row)."""
+    summary = json.loads((point_dir / "summary.json").read_text())
+    row = {k: summary.get(k) for k in COLUMNS if k in summary}
+    row["energy_error"] = summary.get("energy", {}).get("relative_error")
+    try:
+        from fvsph_cli.analysis.compare import run_metrics
+
+        metrics = run_metrics(point_dir)
+    except Exception as exc:  # a run that failed early may have nothing to measure
+        row["metrics_error"] = f"{type(exc).__name__}: {exc}"
+        return row
+    final = metrics.get("final", {})
+    row.update({k: v for k, v in final.items() if isinstance(v, int | float)})
+    if metrics.get("kind") == "slab":
+        row["peak_pressure_error"] = final["cj_jwl_error"]["pressure"]
+        row["front_error_max_spacings"] = metrics["front_error_spacings_max"]
+    return row
+
+
+def _resumable(point_dir: Path, case_text: str) -> bool:
+    """A cut-off run of this very case, with a checkpoint to continue from."""
+    case_file = point_dir / "case.toml"
+    return (
+        (point_dir / "checkpoint.h5").exists()
+        and case_file.exists()
+        and case_file.read_text() == case_text
+    )
+
+
+def run_point(base: str, overrides: list[str], point_dir: str, threads: int) -> dict:
+    """Run (or resume) one point in this process; returns its row. Runs in a worker."""
+    import numba
+
+    from fvsph_cli.simulate import prepare, resume_run, run_case
+
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    case = load_case(base, overrides)
+    case_text, out = dump_case(case), Path(point_dir)
+    try:
+        if _resumable(out, case_text):
+            resume_run(out, verbosity=-1)
+        else:
+            clear_run(out)
+            run_case(case, case_text, out, verbosity=-1, state=prepare(case))
+    except Exception as exc:  # a crash is a result of the sweep, not the end of it
+        return {"status": "error", "reason": f"{type(exc).__name__}: {exc}"}
+    return point_row(out)
+
+
+@contextmanager
+def _executor(workers: int, scheduler: str | None) -> Iterator[Executor]:
+    """A local process pool, or the executor of a Dask client (closed at the end)."""
+    if scheduler is None:
+        with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+            yield pool
+        return
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise CaseError(
+            "--scheduler needs Dask distributed; install it with pip install 'fvsph[dask]'"
+        ) from None
+    with Client(scheduler) as client:
+        yield client.get_executor()
+
+
+def run_sweep(
+    sweep: Sweep,
+    workers: int,
+    threads: int = 1,
+    scheduler: str | None = None,
+    echo: Callable[[str], None] = print,
+) -> list[dict]:
+    """Run every point not yet finished, then write sweep.csv / sweep.json; returns the rows
+    in grid order."""
+    sweep.outdir.mkdir(parents=True, exist_ok=True)
+    todo, rows = [], {}
+    for p in sweep.points:
+        point_dir = sweep.outdir / p.name
+        if finished(point_dir, dump_case(load_case(sweep.base, p.overrides))):
+            rows[p.name] = point_row(point_dir)
+        else:
+            todo.append(p)
+    where = f"Dask {scheduler}" if scheduler else f"{workers} processes"
+    echo(f"sweep {sweep.source}: {len(sweep.points)} points, {len(rows)} already done, "
+         f"{len(todo)} to run on {where}")  # fmt: skip
+    t0 = time.perf_counter()
+    if todo:
+        with _executor(workers, scheduler) as pool:
+            futures = {
+                pool.submit(run_point, str(sweep.base), p.overrides,
+                            str(sweep.outdir / p.name), threads): p
+                for p in todo
+            }  # fmt: skip
+            for k, fut in enumerate(as_completed(futures), 1):
+                p = futures[fut]
+                rows[p.name] = row = fut.result()
+                echo(f"[{k}/{len(todo)}] {p.name}: {row.get('status')} "
+                     f"({time.perf_counter() - t0:.0f} s)")  # fmt: skip
+    table = [{"point": p.name, **p.values, **rows[p.name]} for p in sweep.points]
+    write_table(sweep.outdir, table, sweep.grid_keys)
+    return table
+
+
+def write_table(outdir: Path, rows: list[dict], grid_keys: Iterable[str]) -> None:
+    """sweep.json (the rows) and sweep.csv (the union of their columns, grid keys first)."""
+    (outdir / "sweep.json").write_text(json.dumps(rows, indent=1, default=str) + "\n")
+    columns = ["point", *grid_keys, *[c for c in COLUMNS if c != "point"]]
+    for row in rows:
+        columns += [k for k in row if k not in columns]
+    with open(outdir / "sweep.csv", "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(rows)
