@@ -32,6 +32,7 @@ from pathlib import Path
 
 import tomli_w
 
+from fvsph_cli.analysis.stability import classify
 from fvsph_cli.case import CaseError, dump_case, load_case
 from fvsph_cli.io.clear import clear_run
 
@@ -43,8 +44,8 @@ SWEEP_KEYS = {
     "runs/sweeps/<sweep file stem>, relative to the working directory)",
 }
 FINISHED = ("done", "failed")  # a point in this state is not run again
-COLUMNS = ("point", "status", "reason", "n_particles", "steps", "wall_s", "mean_neighbours",
-           "energy_error")  # fmt: skip
+COLUMNS = ("point", "status", "reason", "outcome", "outcome_reason", "n_particles", "steps",
+           "wall_s", "mean_neighbours", "energy_error")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -242,6 +243,8 @@ def run_sweep(
                 echo(f"[{k}/{len(todo)}] {p.name}: {row.get('status')} "
                      f"({time.perf_counter() - t0:.0f} s)")  # fmt: skip
     table = [{"point": p.name, **p.values, **rows[p.name]} for p in sweep.points]
+    for row in table:
+        row["outcome"], row["outcome_reason"] = classify(row)
     write_table(sweep.outdir, table, sweep.grid_keys)
     return table
 
