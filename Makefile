@@ -2,7 +2,7 @@
 PY ?= .venv/bin/python
 VENV ?= .venv
 
-.PHONY: help install run test lint format bench validation docs cases clean
+.PHONY: help install run test lint format bench chart validation docs cases clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F ':.*## ' '{printf "  %-12s %s\n", $$1, $$2}'
@@ -31,7 +31,10 @@ format:  ## ruff format in place
 bench:  ## speed benchmarks (minutes); add PYSPH=1 for PySPH side by side (needs .venv-pysph)
 	$(PY) benchmarks/bench.py --scaling $(if $(PYSPH),--pysph,)
 
-validation:  ## regenerate docs/data and docs/figures of the validation docs (about 30 minutes)
+chart:  ## speed against accuracy: slab sweep -> docs/data/speed_accuracy.csv and its PNG (1 minute)
+	$(PY) docs/scripts/speed_accuracy.py
+
+validation:  ## regenerate docs/data and docs/figures of the validation docs (about 10 minutes)
 	$(PY) docs/scripts/validate_slab.py --long
 	$(PY) docs/scripts/shaped_charge.py
 	$(PY) docs/scripts/sedov.py

@@ -192,11 +192,29 @@ def run_point(base: str, overrides: list[str], point_dir: str, threads: int) -> 
     return point_row(out)
 
 
+def warm_worker(base: str, threads: int) -> None:
+    """Load the Numba cache in a fresh worker (two steps of the base case, thrown away), so
+    that no point's wall time includes it."""
+    import tempfile
+
+    import numba
+
+    from fvsph_cli.simulate import prepare, run_case
+
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    case = load_case(base)
+    with tempfile.TemporaryDirectory(prefix="fvsph-warm-") as tmp:
+        run_case(case, dump_case(case), Path(tmp), max_steps=2, verbosity=-1, state=prepare(case))
+
+
 @contextmanager
-def _executor(workers: int, scheduler: str | None) -> Iterator[Executor]:
-    """A local process pool, or the executor of a Dask client (closed at the end)."""
+def _executor(workers: int, scheduler: str | None, base: str, threads: int) -> Iterator[Executor]:
+    """A local process pool of warmed workers, or the executor of a Dask client (closed at
+    the end)."""
     if scheduler is None:
-        with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        spawn = get_context("spawn")
+        warm = {"initializer": warm_worker, "initargs": (base, threads)}
+        with ProcessPoolExecutor(max_workers=workers, mp_context=spawn, **warm) as pool:
             yield pool
         return
     try:
@@ -231,7 +249,7 @@ def run_sweep(
          f"{len(todo)} to run on {where}")  # fmt: skip
     t0 = time.perf_counter()
     if todo:
-        with _executor(workers, scheduler) as pool:
+        with _executor(workers, scheduler, str(sweep.base), threads) as pool:
             futures = {
                 pool.submit(run_point, str(sweep.base), p.overrides,
                             str(sweep.outdir / p.name), threads): p

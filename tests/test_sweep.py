@@ -96,3 +96,8 @@ def test_a_scheduler_without_dask_installed_is_a_clear_input_error(tmp_path, mon
     result = CliRunner().invoke(main, ["sweep", str(path), "-o", str(tmp_path / "o"),
                                        "--scheduler", "tcp://127.0.0.1:1"])  # fmt: skip
     assert result.exit_code == 2 and "pip install 'fvsph[dask]'" in result.output
+
+
+def test_the_shipped_sweep_files_load():
+    for path in (SLAB.parent / "sweeps").glob("*.toml"):
+        assert load_sweep(path).points, path
