@@ -31,7 +31,7 @@ format:  ## ruff format in place
 bench:  ## speed benchmarks (minutes); add PYSPH=1 for PySPH side by side (needs .venv-pysph)
 	$(PY) benchmarks/bench.py --scaling $(if $(PYSPH),--pysph,)
 
-chart:  ## speed against accuracy: slab sweep -> docs/data/speed_accuracy.csv and its PNG (1 minute)
+chart:  ## speed against accuracy: slab and Sod sweeps -> docs/data/speed_accuracy*.csv, PNGs (1 minute)
 	$(PY) docs/scripts/speed_accuracy.py
 
 validation:  ## regenerate docs/data and docs/figures of the validation docs (about 10 minutes)

@@ -7,6 +7,9 @@ A sweep file:
     [grid]                               # key path -> values; the points are the product
     "solver.method" = ["standard", "fvsph"]
     "bodies.0.particles" = [32, 64, 128]
+    [zip]                                # lists of one length, varied together
+    "bodies.0.spacing" = [0.01, 0.005]   # (row k of each list: one combination)
+    "bodies.1.spacing" = [0.08, 0.04]
 
 Every point runs in its own output directory under the sweep's (named after its overrides,
 e.g. `method=fvsph,particles=64`), in a pool of processes, or on a Dask cluster. A point whose
@@ -40,6 +43,8 @@ SWEEP_KEYS = {
     "base": "path of the base case file, relative to the sweep file",
     "set": "list of `key.path = value` overrides applied to every point",
     "grid": "table: key path -> non-empty list of values; the points are their product",
+    "zip": "table: key path -> lists of one length that vary together (row k of every "
+    "list makes one combination, crossed with the grid)",
     "outdir": "output directory of the sweep, relative to the sweep file (default "
     "runs/sweeps/<sweep file stem>, relative to the working directory)",
 }
@@ -60,7 +65,7 @@ class Sweep:
     source: Path
     base: Path
     outdir: Path
-    grid_keys: list[str]
+    grid_keys: list[str]  # the grid's keys, then the zip's
     points: list[Point]
 
 
@@ -88,6 +93,16 @@ def _error(source: Path, path: str, problem: str, value=None, allowed: str = "")
     return CaseError(problem, path, value, allowed, source=str(source))
 
 
+def _value_lists(source: Path, raw: dict, table: str) -> dict:
+    values = raw.get(table, {})
+    if not isinstance(values, dict):
+        raise _error(source, table, "must be a table of key path -> list of values", values)
+    for key, items in values.items():
+        if not isinstance(items, list) or not items:
+            raise _error(source, f"{table}.{key}", "must be a non-empty list of values", items)
+    return values
+
+
 def load_sweep(path: str | Path, outdir: str | Path | None = None) -> Sweep:
     """Read and check a sweep file, and every point's case (so that a bad value stops the
     sweep before anything runs). Raises CaseError (exit 2)."""
@@ -106,15 +121,15 @@ def load_sweep(path: str | Path, outdir: str | Path | None = None) -> Sweep:
     fixed = raw.get("set", [])
     if not isinstance(fixed, list) or not all(isinstance(s, str) for s in fixed):
         raise _error(source, "set", "must be a list of 'key.path = value' strings", fixed)
-    grid = raw.get("grid", {})
-    if not isinstance(grid, dict):
-        raise _error(source, "grid", "must be a table of key path -> list of values", grid)
-    for key, values in grid.items():
-        if not isinstance(values, list) or not values:
-            raise _error(source, f"grid.{key}", "must be a non-empty list of values", values)
+    grid, linked = _value_lists(source, raw, "grid"), _value_lists(source, raw, "zip")
+    lengths = {len(v) for v in linked.values()}
+    if len(lengths) > 1:
+        sizes = {k: len(v) for k, v in linked.items()}
+        raise _error(source, "zip", "every list must have the same length", sizes)
     base = (source.parent / raw["base"]).resolve()
-    keys = list(grid)
-    combos = list(itertools.product(*(grid[k] for k in keys)))
+    keys = list(grid) + list(linked)
+    rows = list(zip(*linked.values(), strict=True)) if linked else [()]
+    combos = [g + z for g in itertools.product(*grid.values()) for z in rows]
     points = []
     for name, combo in zip(point_names(keys, combos), combos, strict=True):
         overrides = list(fixed)

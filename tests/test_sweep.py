@@ -101,3 +101,21 @@ def test_a_scheduler_without_dask_installed_is_a_clear_input_error(tmp_path, mon
 def test_the_shipped_sweep_files_load():
     for path in (SLAB.parent / "sweeps").glob("*.toml"):
         assert load_sweep(path).points, path
+
+
+def test_zip_keys_vary_together_and_cross_the_grid(tmp_path):
+    body = (
+        '[grid]\n"solver.method" = ["standard", "fvsph"]\n'
+        '[zip]\n"bodies.0.spacing" = [0.01, 0.005]\n"bodies.1.spacing" = [0.08, 0.04]\n'
+    )
+    path = tmp_path / "s.toml"
+    path.write_text(f'base = "{SLAB.parent / "sod_1d.toml"}"\n{body}')
+    sweep = load_sweep(path)
+    assert [p.values for p in sweep.points][:2] == [
+        {"solver.method": "standard", "bodies.0.spacing": 0.01, "bodies.1.spacing": 0.08},
+        {"solver.method": "standard", "bodies.0.spacing": 0.005, "bodies.1.spacing": 0.04},
+    ]
+    assert len(sweep.points) == 4
+    path.write_text(path.read_text().replace("[0.08, 0.04]", "[0.08]"))
+    with pytest.raises(CaseError, match="zip: every list must have the same length"):
+        load_sweep(path)
