@@ -31,26 +31,36 @@ RADIX_BUCKETS = 1 << RADIX_BITS
 
 
 @njit(cache=True)
+def _axis_grid(x, n, a, dim, top):
+    """(lowest coordinate, cells per metre) of axis a on a grid of top + 1 cells."""
+    if a >= dim:
+        return 0.0, 0.0
+    lo = hi = x[0, a]
+    for i in range(n):
+        lo = min(lo, x[i, a])
+        hi = max(hi, x[i, a])
+    return lo, (top / (hi - lo) if hi > lo else 0.0)
+
+
+@njit(cache=True)
 def morton_keys(x, n, dim, keys):
     """Z-order key of each of the first n positions, on a grid over their bounding box."""
     bits = KEY_BITS // dim
     top = (1 << bits) - 1
-    lo = np.empty(3)
-    scale = np.empty(3)
-    for a in range(dim):
-        lo_a = x[0, a]
-        hi_a = x[0, a]
-        for i in range(n):
-            lo_a = min(lo_a, x[i, a])
-            hi_a = max(hi_a, x[i, a])
-        lo[a] = lo_a
-        scale[a] = top / (hi_a - lo_a) if hi_a > lo_a else 0.0
+    lo0, s0 = _axis_grid(x, n, 0, dim, top)
+    lo1, s1 = _axis_grid(x, n, 1, dim, top)
+    lo2, s2 = _axis_grid(x, n, 2, dim, top)
     for i in range(n):
+        c0 = min(int((x[i, 0] - lo0) * s0), top)
+        c1 = min(int((x[i, 1] - lo1) * s1), top)
+        c2 = min(int((x[i, 2] - lo2) * s2), top)
         key = 0
         for b in range(bits - 1, -1, -1):
-            for a in range(dim):
-                c = min(int((x[i, a] - lo[a]) * scale[a]), top)
-                key = (key << 1) | ((c >> b) & 1)
+            key = (key << 1) | ((c0 >> b) & 1)
+            if dim > 1:
+                key = (key << 1) | ((c1 >> b) & 1)
+            if dim > 2:
+                key = (key << 1) | ((c2 >> b) & 1)
         keys[i] = key
 
 

@@ -189,11 +189,9 @@ def _resumable(point_dir: Path, case_text: str) -> bool:
 
 def run_point(base: str, overrides: list[str], point_dir: str, threads: int) -> dict:
     """Run (or resume) one point in this process; returns its row. Runs in a worker."""
-    import numba
-
     from fvsph_cli.simulate import prepare, resume_run, run_case
 
-    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    _use_threads(threads)
     case = load_case(base, overrides)
     case_text, out = dump_case(case), Path(point_dir)
     try:
@@ -207,16 +205,20 @@ def run_point(base: str, overrides: list[str], point_dir: str, threads: int) -> 
     return point_row(out)
 
 
+def _use_threads(threads: int) -> None:
+    import numba
+
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+
+
 def warm_worker(base: str, threads: int) -> None:
     """Load the Numba cache in a fresh worker (two steps of the base case, thrown away), so
     that no point's wall time includes it."""
     import tempfile
 
-    import numba
-
     from fvsph_cli.simulate import prepare, run_case
 
-    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    _use_threads(threads)
     case = load_case(base)
     with tempfile.TemporaryDirectory(prefix="fvsph-warm-") as tmp:
         run_case(case, dump_case(case), Path(tmp), max_steps=2, verbosity=-1, state=prepare(case))

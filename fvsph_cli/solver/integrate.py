@@ -2,12 +2,15 @@
 state and the rates at its start: exactly what a checkpoint stores). The state is updated in
 place; the half-step values live in buffers reused from step to step."""
 
-from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.solver.state import State
+
+if TYPE_CHECKING:
+    from fvsph_cli.solver.evaluate import Evaluator
 
 FIELDS = ("x", "v", "rho", "u", "h")  # checked for non-finite values, in this order
 HEALTH_OK = 0
@@ -48,14 +51,11 @@ def kick(dt, v, acc, rho, drho, u, du, h, dh, v_half, scal_half):
         h[i] = scal_half[2, i] + half * dh[i]
 
 
-def leapfrog_step(state: State, dt: float, evaluate: Callable[[State], dict]) -> dict:
-    """Advance the state by dt; `evaluate` fills the rates at the state it is given."""
-    ws = getattr(evaluate, "ws", None)
-    if ws is not None:
-        v_half = ws.get("v_half", state.n, width=3)
-        scal_half = ws.get("scal_half", 3 * state.n).reshape(3, state.n)
-    else:
-        v_half, scal_half = np.empty((state.n, 3)), np.empty((3, state.n))
+def leapfrog_step(state: State, dt: float, evaluate: "Evaluator") -> dict:
+    """Advance the state by dt; `evaluate` (a solver.evaluate.Evaluator) fills the rates at
+    the state it is given, and its workspace holds the half-step values."""
+    v_half = evaluate.ws.get("v_half", state.n, width=3)
+    scal_half = evaluate.ws.get("scal_half", 3 * state.n).reshape(3, state.n)
     s = state
     kick_drift(dt, s.x, s.v, s.acc, s.rho, s.drho, s.u, s.du, s.h, s.dh, v_half, scal_half)
     state.t += dt
@@ -68,24 +68,28 @@ def leapfrog_step(state: State, dt: float, evaluate: Callable[[State], dict]) ->
 @njit(cache=True)
 def health(x, v, rho, u, h, h_initial, collapse):
     """The first failure a state shows, as a code (HEALTH_OK if none): non-finite values in
-    FIELDS order, then non-positive rho, h, then h below `collapse` times its initial value."""
-    bad = np.zeros(9, np.bool_)
+    FIELDS order, then non-positive rho, h, then h below `collapse` times its initial value.
+    One pass, no allocation: the lowest code met wins."""
+    code = 9
     for i in range(rho.shape[0]):
         for a in range(3):
             if not np.isfinite(x[i, a]):
-                bad[1] = True
-            if not np.isfinite(v[i, a]):
-                bad[2] = True
-        bad[3] |= not np.isfinite(rho[i])
-        bad[4] |= not np.isfinite(u[i])
-        bad[5] |= not np.isfinite(h[i])
-        bad[6] |= rho[i] <= 0.0
-        bad[7] |= h[i] <= 0.0
-        bad[8] |= h[i] < collapse * h_initial[i]
-    for code in range(1, 9):
-        if bad[code]:
-            return code
-    return HEALTH_OK
+                code = 1
+            elif not np.isfinite(v[i, a]):
+                code = min(code, 2)
+        if not np.isfinite(rho[i]):
+            code = min(code, 3)
+        elif not np.isfinite(u[i]):
+            code = min(code, 4)
+        elif not np.isfinite(h[i]):
+            code = min(code, 5)
+        elif rho[i] <= 0.0:
+            code = min(code, NON_POSITIVE_RHO)
+        elif h[i] <= 0.0:
+            code = min(code, NON_POSITIVE_H)
+        elif h[i] < collapse * h_initial[i]:
+            code = min(code, COLLAPSED_H)
+    return HEALTH_OK if code == 9 else code
 
 
 def offenders(state: State, code: int, collapse: float) -> tuple[str, np.ndarray]:
