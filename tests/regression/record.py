@@ -1,0 +1,115 @@
+"""The regression matrix: every shipped case with every method, and the recorder of its final
+snapshots.
+
+`python tests/regression/record.py` runs each case of `cases/*.toml` with each method of
+`METHODS`, at the reduced size of `REDUCED` (the default test) or, with `--full`, as shipped
+(`make test-all`), and writes the final snapshot of every run to `tests/regression/data/`:
+arrays in `reduced.npz`, SHA-256 digests and per-field sums in `full.json`. The committed data
+were recorded at commit 138837f, the last one before the architecture redesign (issue 12); the
+tests check that the code gives the same final snapshots, bit for bit (or, where the order of
+a sum had to change, to 1e-12 of each field's largest magnitude).
+
+Re-record only when a change is meant to move results, and say so in the commit message.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+CASES = ROOT / "cases"
+DATA = Path(__file__).resolve().parent / "data"
+
+METHODS = {
+    "standard": ['solver.method="standard"'],
+    "fvsph": ['solver.method="fvsph"', 'solver.fvsph.form="consistent"'],
+    "fvsph-literal": ['solver.method="fvsph"', 'solver.fvsph.form="literal"'],
+    "gradh": ['solver.method="gradh"'],
+}
+
+# case file -> overrides that make it a few seconds at most for all four methods together;
+# every case still runs to its own end time (the 1D cases as shipped)
+REDUCED = {
+    "compb_cylinder_3d.toml": ["bodies.0.spacing=5e-3"],
+    "expansion_1d.toml": [],
+    "petn_slab_1d.toml": [],
+    "sedov_3d.toml": ["bodies.0.spacing=0.0625"],
+    "shaped_charge_2d.toml": ["bodies.0.spacing=4e-3"],
+    "shaped_charge_3d.toml": ["bodies.0.particles=800"],
+    "shaped_charge_3d_quarter.toml": ["bodies.0.particles=300"],
+    "sod_1d.toml": [],
+    "tnt_slab_1d.toml": [],
+}
+
+
+def run_final(case_name: str, overrides: list[str], outdir: Path) -> tuple[dict, dict]:
+    """Run one case; (arrays and attributes of its final snapshot, its summary)."""
+    from fvsph_cli.case import dump_case, load_case
+    from fvsph_cli.simulate import run_case
+
+    case = load_case(CASES / case_name, overrides)
+    summary = run_case(case, dump_case(case), outdir, verbosity=-1)
+    last = sorted((outdir / "snapshots").glob("snap_*.h5"))[-1]
+    with h5py.File(last, "r") as f:
+        arrays = {name: f["particles"][name][...] for name in f["particles"]}
+        arrays["time"] = np.float64(f.attrs["time"])
+        arrays["step"] = np.int64(f.attrs["step"])
+    keep = ("status", "reason", "steps", "t_final")
+    return arrays, {k: summary[k] for k in keep}
+
+
+def digest(arr: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(arr).tobytes()).hexdigest()
+
+
+def runs(full: bool):
+    """(key, case file, overrides) of every run of the matrix."""
+    for case_name, reduced in REDUCED.items():
+        for method, overrides in METHODS.items():
+            extra = [] if full else reduced
+            yield f"{Path(case_name).stem}/{method}", case_name, [*extra, *overrides]
+
+
+def record(full: bool, only: str = "") -> None:
+    DATA.mkdir(exist_ok=True)
+    arrays_out: dict[str, np.ndarray] = {}
+    table: dict[str, dict] = {}
+    for key, case_name, overrides in runs(full):
+        if only and only not in key:
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            arrays, summary = run_final(case_name, overrides, Path(tmp) / "run")
+        print(key, summary["status"], summary["steps"], flush=True)
+        table[key] = {
+            "summary": summary,
+            "digest": {k: digest(v) for k, v in arrays.items()},
+            "sum": {k: float(np.sum(v, dtype=np.float64)) for k, v in arrays.items()},
+        }
+        for name, arr in arrays.items():
+            arrays_out[f"{key}/{name}"] = arr
+    name = "full" if full else "reduced"
+    if only:  # merge into what is recorded already
+        old = DATA / f"{name}.json"
+        table = {**(json.loads(old.read_text()) if old.exists() else {}), **table}
+        if not full and (DATA / "reduced.npz").exists():
+            with np.load(DATA / "reduced.npz") as old_arrays:
+                arrays_out = {**dict(old_arrays), **arrays_out}
+    (DATA / f"{name}.json").write_text(json.dumps(table, indent=1, sort_keys=True) + "\n")
+    if not full:  # the full runs are too large to keep: digests and sums only
+        np.savez_compressed(DATA / "reduced.npz", **arrays_out)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--full", action="store_true", help="the shipped sizes (minutes)")
+    parser.add_argument("--only", default="", help="record only keys containing this")
+    args = parser.parse_args()
+    sys.exit(record(args.full, args.only))
