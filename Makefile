@@ -2,7 +2,7 @@
 PY ?= .venv/bin/python
 VENV ?= .venv
 
-.PHONY: help install run test lint format bench chart stability reproduce validation docs cases clean
+.PHONY: help install run test test-all lint format bench chart stability reproduce validation docs cases clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F ':.*## ' '{printf "  %-12s %s\n", $$1, $$2}'
@@ -17,7 +17,10 @@ run:  ## run the paper's 1D TNT slab and draw its Fig. 2
 	$(VENV)/bin/fvsph plot runs/tnt_slab_1d
 	$(VENV)/bin/fvsph compare runs/tnt_slab_1d
 
-test:  ## run the test suite
+test:  ## run the test suite without the slow validations (about a minute)
+	$(PY) -m pytest -q -m "not slow"
+
+test-all:  ## run every test, the slow validations too (about 50 minutes on 2 cores)
 	$(PY) -m pytest -q
 
 lint:  ## ruff lint and format check

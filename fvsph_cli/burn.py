@@ -1,4 +1,7 @@
-"""Programmed burn (DESIGN §4.1): lighting time per particle and burn fraction lam(t).
+"""Burn models (DESIGN §4.1): the programmed burn, its lighting times and burn fraction lam(t).
+
+`MODELS` maps ``burn.model`` to the function that updates a state's burn fractions; the
+programmed burn is the only one so far.
 
 t_light = min over detonators of (t_det + distance / D); point detonators use the Euclidean
 distance, plane detonators the distance to the plane. lam rises linearly from 0 at t_light to 1
@@ -10,7 +13,6 @@ from numba import njit
 
 DET_POINT = 0
 DET_PLANE = 1
-NEVER = np.inf  # lighting time of inert material
 
 
 @njit(cache=True)
@@ -66,3 +68,12 @@ def update_burn(t, t_light, ramp_time, lam, rho, rho0, rho_cj, beta):
             lam_new = max(lam_new, min(max((1.0 - V) / (1.0 - V_cj), 0.0), 1.0))
         if lam_new > lam[i]:
             lam[i] = lam_new
+
+
+def programmed_burn(state, volumetric: bool) -> None:
+    """The burn fractions of a state at its time (burn.model = "programmed")."""
+    update_burn(state.t, state.t_light, state.ramp_time, state.lam, state.rho, state.rho0,
+                state.rho_cj, volumetric)  # fmt: skip
+
+
+MODELS = {"programmed": programmed_burn}

@@ -176,8 +176,10 @@ def info(outdir) -> None:
     if not path.exists():
         _fail_input(f"{outdir}: no summary.json (not an fvsph output directory?)")
     s = json.loads(path.read_text())
+    code = f" [{s['failure_code']}]" if s.get("failure_code") else ""
     click.echo(
-        f"{outdir}: {s['status']} ({s['reason']}); {s['method']}, {s['dimension']}D, "
+        f"{outdir}: {s['status']}{code} ({s['reason']}); {s.get('method_label', s['method'])}, "
+        f"{s['dimension']}D, "
         f"{s['n_particles']} particles, {s['steps']} steps, t = {s['t_final']:.4g} s, "
         f"wall {s['wall_s']:.2f} s"
     )

@@ -1,82 +1,21 @@
-"""Explosive presets: JWL products constants of common explosives (`preset = "NAME"`).
-
-Source of every row: B. M. Dobratz and P. C. Crawford, *LLNL Explosives Handbook: Properties
-of Chemical Explosives and Explosive Simulants*, UCRL-52997 Change 2 (1985), Table 8-7 (JWL
-parameters; rho0 g/cm^3, D cm/us, P_CJ, A, B and E0 in Mbar, E0 per unit initial volume).
-Stored here in SI: e0 = E0 / rho0 is the specific detonation energy (J/kg) of the case's
-material table. `checked` says whether the row was compared with the handbook's page by a
-second reader ("page") or only by consistency: its JWL CJ state, from fvsph's own CJ solver,
-reproduces the row's P_CJ and D (tests/test_presets.py: P_CJ to 0.5 %, D to 0.5 %; every row
-does, P_CJ to 0.11 %, except HMX, whose P_CJ the handbook marks as estimated: -4.9 %).
+"""docs/presets.md: every material preset (`preset = "NAME"`), generated from the EOS modules
+that declare them (`fvsph_cli/eos/*.py`, each with its source); `python -m fvsph_cli.presets`.
 """
 
 from __future__ import annotations
 
-MBAR = 1e11  # Pa
-SOURCE = "Dobratz & Crawford, LLNL Explosives Handbook, UCRL-52997 (1985), Table 8-7"
+from fvsph_cli.eos import EOS_MODULES, jwl, presets
 
-# name: (rho0 g/cm^3, D cm/us, P_CJ Mbar, A Mbar, B Mbar, R1, R2, omega, E0 Mbar, checked)
-_TABLE = {
-    "TNT": (1.630, 0.693, 0.210, 3.712, 0.03231, 4.15, 0.95, 0.30, 0.070, "page"),
-    "Comp B": (1.717, 0.798, 0.295, 5.242, 0.07678, 4.20, 1.10, 0.34, 0.085, "consistency"),
-    "PETN": (1.770, 0.830, 0.335, 6.170, 0.16926, 4.40, 1.20, 0.25, 0.101, "page"),
-    "LX-14": (1.835, 0.8826, 0.370, 8.261, 0.1724, 4.55, 1.32, 0.38, 0.102, "consistency"),
-    "PBX-9501": (1.840, 0.880, 0.370, 8.524, 0.1802, 4.60, 1.30, 0.38, 0.102, "consistency"),
-    "C-4": (1.601, 0.8193, 0.280, 6.0977, 0.1295, 4.50, 1.40, 0.25, 0.090, "page"),
-    "Octol": (1.821, 0.848, 0.342, 7.486, 0.1338, 4.50, 1.20, 0.38, 0.096, "consistency"),
-    "Tetryl": (1.730, 0.791, 0.285, 5.868, 0.10671, 4.40, 1.20, 0.28, 0.082, "consistency"),
-    "NM": (1.128, 0.628, 0.125, 2.092, 0.05689, 4.40, 1.20, 0.30, 0.051, "consistency"),
-    "HMX": (1.891, 0.911, 0.420, 7.783, 0.07071, 4.20, 1.00, 0.30, 0.105, "page"),
-}
-NOTES = {
-    "Comp B": "Composition B, grade A (RDX/TNT 60/40)",
-    "LX-14": "HMX/Estane 95.5/4.5",
-    "PBX-9501": "HMX/Estane/BDNPA-F 95/2.5/2.5",
-    "C-4": "RDX/polyisobutylene plasticiser 91/9",
-    "Octol": "HMX/TNT 78/22",
-    "NM": "nitromethane, liquid",
-    "HMX": "near crystal density; P_CJ estimated in the handbook",
-}
+PRESETS: dict[str, dict] = presets()  # every EOS module's, by name
 
 
-def _si(x: float) -> float:
-    """A unit conversion without its binary noise (6929.999999999999 -> 6930.0)."""
-    return float(f"{x:.12g}")
-
-
-def _row(name: str) -> dict:
-    rho0, D, p_cj, A, B, R1, R2, omega, E0, _ = _TABLE[name]
-    rho = _si(rho0 * 1000.0)
-    return {
-        "eos": "jwl",
-        "rho0": rho,
-        "A": _si(A * MBAR),
-        "B": _si(B * MBAR),
-        "R1": R1,
-        "R2": R2,
-        "omega": omega,
-        "e0": _si(E0 * MBAR / rho),
-        "D": _si(D * 1e4),
-    }
-
-
-#: the case keys each preset fills (SI)
-PRESETS: dict[str, dict] = {name: _row(name) for name in _TABLE}
-#: the published CJ pressure of each preset (Pa), for the tests and docs
-PUBLISHED_P_CJ: dict[str, float] = {name: _si(row[2] * MBAR) for name, row in _TABLE.items()}
-CHECKED: dict[str, str] = {name: row[-1] for name, row in _TABLE.items()}
-
-
-def reference_markdown() -> str:
-    """docs/presets.md: the table with each row's JWL CJ pressure from fvsph's CJ solver."""
-    from fvsph_cli.analysis.cj import JWL, cj_jwl
-
+def _explosives() -> list[str]:
     lines = [
         "# Explosive presets",
         "",
         '`preset = "NAME"` in a `[materials.X]` table fills `eos = "jwl"`, `rho0`, `D`, `A`, '
         "`B`, `R1`, `R2`, `omega` and `e0`; keys given beside it override the preset.",
-        f"Source of every row: {SOURCE}. e0 = E0 / rho0 (the table gives E0 per unit initial "
+        f"Source of every row: {jwl.SOURCE}. e0 = E0 / rho0 (the table gives E0 per unit initial "
         "volume). P_CJ (JWL) is the CJ state of the row's JWL products by fvsph's own CJ solver; "
         "`tests/test_presets.py` checks it against the published P_CJ (0.5 %; HMX, whose "
         "published P_CJ the handbook marks as estimated, 6 %). Checked: `page` = compared with "
@@ -88,15 +27,40 @@ def reference_markdown() -> str:
         "| P_CJ published GPa | P_CJ (JWL) GPa | checked |",
         "|" + "---|" * 13,
     ]
-    for name, v in PRESETS.items():
-        cj = cj_jwl(JWL.from_case(v))
+    for name, v in jwl.PRESETS.items():
+        cj = jwl.cj_state(v)
         lines.append(
-            f"| `{name}` | {NOTES.get(name, '')} | {v['rho0']:.0f} | {v['D']:.0f} "
+            f"| `{name}` | {jwl.NOTES.get(name, '')} | {v['rho0']:.0f} | {v['D']:.0f} "
             f"| {v['A'] / 1e9:.5g} | {v['B'] / 1e9:.5g} | {v['R1']:g} | {v['R2']:g} "
-            f"| {v['omega']:g} | {v['e0'] / 1e6:.4f} | {PUBLISHED_P_CJ[name] / 1e9:.1f} "
-            f"| {cj.p / 1e9:.2f} | {CHECKED[name]} |"
+            f"| {v['omega']:g} | {v['e0'] / 1e6:.4f} | {jwl.PUBLISHED_P_CJ[name] / 1e9:.1f} "
+            f"| {cj.p / 1e9:.2f} | {jwl.CHECKED[name]} |"
         )
-    return "\n".join(lines) + "\n"
+    return lines
+
+
+def _inert() -> list[str]:
+    rows = [(m, name, v) for m in EOS_MODULES if not m.EXPLOSIVE for name, v in m.PRESETS.items()]
+    if not rows:
+        return []
+    lines = [
+        "",
+        "# Other material presets",
+        "",
+        "Inert materials; the source of each is in its EOS module's docstring.",
+        "",
+        "| preset | eos | values | source |",
+        "|---|---|---|---|",
+    ]
+    for module, name, values in rows:
+        body = ", ".join(f"{k} = {v:g}" for k, v in values.items() if k != "eos")
+        lines.append(f"| `{name}` | `{module.NAME}` | {body} | {module.NOTES.get(name, '')} |")
+    return lines
+
+
+def reference_markdown() -> str:
+    """docs/presets.md: the explosives with each row's JWL CJ pressure from fvsph's CJ solver,
+    then the other presets."""
+    return "\n".join(_explosives() + _inert()) + "\n"
 
 
 if __name__ == "__main__":

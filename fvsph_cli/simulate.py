@@ -14,6 +14,7 @@ import numpy as np
 
 from fvsph_cli import __version__
 from fvsph_cli.case import CaseError, loads_case
+from fvsph_cli.case.params import case_params
 from fvsph_cli.io.checkpoint import (
     CheckpointError,
     read_checkpoint,
@@ -21,7 +22,7 @@ from fvsph_cli.io.checkpoint import (
     write_checkpoint,
 )
 from fvsph_cli.io.output import OutputDir, attach_log
-from fvsph_cli.solver.run import Run, method_code
+from fvsph_cli.solver.run import Run
 from fvsph_cli.solver.state import State, build_state
 
 log = logging.getLogger("fvsph")
@@ -66,19 +67,19 @@ def prepare(case: dict) -> State:
     """Particles for the case, refusing before allocation what cannot fit in memory and after
     filling bodies that come out empty. Raises CaseError (bad input, exit 2)."""
     total = 0
-    for k, body in enumerate(case["bodies"]):
-        total += int(body["particles"])
+    for k, body in enumerate(case_params(case).bodies):
+        total += int(body.particles)
         need = total * BYTES_PER_PARTICLE
         if need > available_memory():
             raise CaseError(
                 f"{total} particles need about {need / 2**30:.1f} GiB, more than the "
                 f"{available_memory() / 2**30:.1f} GiB of memory available",
                 f"bodies.{k}.particles",
-                body["particles"],
+                body.particles,
                 "fewer particles (a larger spacing)",
             )
     state = build_state(case)
-    counts = np.bincount(state.body, minlength=len(case["bodies"]))
+    counts = np.bincount(state.body, minlength=len(case_params(case).bodies))
     for k, count in enumerate(counts):
         if count == 0:
             raise CaseError(
@@ -161,7 +162,7 @@ def _execute(
     wall_before=0.0,
     initial=None,
 ) -> dict:
-    solver = case["solver"]
+    solver = case_params(case).solver
     progress = Progress(enabled=verbosity >= 0 and sys.stderr.isatty())
 
     def on_checkpoint(st, dt_next):
@@ -202,16 +203,16 @@ def _execute(
     summary = {
         "status": status,
         "reason": run.reason,
+        "failure_code": run.failure_code,
         "bad_particle_ids": run.bad_ids,
-        "method": solver["method"],
-        "fvsph_form": solver["fvsph"]["form"] if solver["method"] == "fvsph" else None,
-        "method_code": method_code(solver),
+        "method": solver.method,
+        "method_label": run.evaluate.method.label(),
         "dimension": state.dim,
         "n_particles": state.n,
         "steps": state.step,
         "wall_s": wall,
         "t_final": state.t,
-        "t_end": solver["t_end"],
+        "t_end": solver.t_end,
         "mean_neighbours": st.neighbours_sum / max(st.steps, 1),
         "dt_min": st.dt_min if st.steps else None,
         "dt_max": st.dt_max if st.steps else None,
@@ -251,18 +252,18 @@ def run_case(
     """Build the particles, run to t_end (or max_steps) and write OUTDIR. Returns the summary."""
     state = state if state is not None else prepare(case)
     outdir = Path(outdir)
-    out = OutputDir(outdir, case_text, case["output"]["formats"])
+    out = OutputDir(outdir, case_text, case_params(case).output.formats)
     handler = attach_log(outdir, verbosity)
     try:
-        solver = case["solver"]
+        params = case_params(case)
         log.info(
             "fvsph %s: %s | method %s | %dD | %d particles | t_end %.4g s",
             __version__,
-            case.get("title", ""),
-            solver["method"],
+            params.title,
+            params.solver.method,
             state.dim,
             state.n,
-            solver["t_end"],
+            params.solver.t_end,
         )
         return _execute(
             case, case_text, state, out, outdir, max_steps, verbosity, initial=energy_mass(state)
@@ -279,7 +280,7 @@ def load_for_resume(outdir: Path) -> tuple[dict, State, dict]:
     if not case_file.exists():
         raise CaseError(f"{outdir}: not an fvsph output directory (no case.toml)")
     case_text = case_file.read_text()
-    case = loads_case(case_text, source=str(case_file))
+    case = loads_case(case_text, source=str(case_file), written=True)
     try:
         arrays, attrs = read_checkpoint(outdir)
     except CheckpointError as exc:
@@ -305,7 +306,10 @@ def load_for_resume(outdir: Path) -> tuple[dict, State, dict]:
                 "checkpoint.h5",
                 got,
             )
-    restore_state(state, arrays, attrs)
+    try:
+        restore_state(state, arrays, attrs)
+    except CheckpointError as exc:
+        raise CaseError(str(exc)) from None
     if attrs["version"] != __version__:
         log.warning(
             "checkpoint written by fvsph %s, resuming with %s", attrs["version"], __version__
@@ -325,7 +329,7 @@ def resume_run(outdir: Path, max_steps: int | None = None, verbosity: int = 0) -
     outdir = Path(outdir)
     case, state, book = load_for_resume(outdir)
     case_text = (outdir / "case.toml").read_text()
-    out = OutputDir(outdir, None, case["output"]["formats"])
+    out = OutputDir(outdir, None, case_params(case).output.formats)
     out.restore(book)
     handler = attach_log(outdir, verbosity)
     try:
@@ -358,21 +362,17 @@ def _threads() -> int:
 
 
 def detonation_dt(case: dict, state: State) -> float:
-    """The time step once the explosive has detonated: every explosive particle at its JWL CJ
+    """The time step once the explosive has detonated: every explosive particle at its CJ
     state (h shrunk by (rho0 / rho_CJ)^(1/d), signal speed u + c = D_CJ plus the viscous term
     of solver.timestep with mu = 0); inf without explosive."""
-    from fvsph_cli.analysis.cj import JWL, cj_jwl
-
-    solver, best = case["solver"], np.inf
-    for k, name in enumerate(state.material_names):
-        mat = case["materials"][name]
-        mine = state.material == k
-        if mat["eos"] != "jwl" or not mine.any():
+    solver, best = case_params(case).solver, np.inf
+    for mat, mine in zip(state.materials, state.groups, strict=True):
+        if not mat.explosive or not mine.size:
             continue
-        cj = cj_jwl(JWL.from_case(mat))
-        h = state.h[mine].min() * (mat["rho0"] / cj.rho) ** (1.0 / state.dim)
-        best = min(best, h / (cj.D + 1.2 * solver["viscosity"]["alpha"] * cj.c))
-    return solver["cfl"] * best
+        cj = mat.cj_state()
+        h = state.h[mine].min() * (mat.values["rho0"] / cj.rho) ** (1.0 / state.dim)
+        best = min(best, h / (cj.D + 1.2 * solver.viscosity.alpha * cj.c))
+    return solver.cfl * best
 
 
 def estimate(case: dict) -> dict:
@@ -390,16 +390,17 @@ def estimate(case: dict) -> dict:
     dt0, _ = next_dt(state, case)
     dt_det = detonation_dt(case, state)
     dt = min(dt0, dt_det)
-    steps = int(np.ceil(case["solver"]["t_end"] / dt))
-    counts = np.bincount(state.body, minlength=len(case["bodies"]))
+    params = case_params(case)
+    steps = int(np.ceil(params.solver.t_end / dt))
+    counts = np.bincount(state.body, minlength=len(params.bodies))
     per_body = {
-        f"body {k} ({body['material']})": int(counts[k]) for k, body in enumerate(case["bodies"])
+        f"body {k} ({body.material})": int(counts[k]) for k, body in enumerate(params.bodies)
     }
     return {
-        "title": case.get("title", ""),
+        "title": params.title,
         "dimension": state.dim,
-        "symmetry": ", ".join(case["domain"]["symmetry"]) or "none",
-        "method": case["solver"]["method"],
+        "symmetry": ", ".join(params.domain.symmetry) or "none",
+        "method": params.solver.method,
         "particles": state.n,
         **per_body,
         "mean neighbours at t = 0": round(info["mean_neighbours"], 1),

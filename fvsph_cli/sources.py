@@ -78,17 +78,17 @@ def deposit_shares(
     return shares, radius
 
 
-def apply_deposits(state: State, case: dict) -> None:
-    """Add each deposit's energy to the internal energy of the particles it covers."""
-    symmetry = case["domain"].get("symmetry", [])
-    for deposit in case.get("deposits", []):
+def apply_deposits(state: State, params) -> None:
+    """Add each deposit of the typed case `params` to the internal energy of the particles
+    it covers."""
+    for deposit in params.deposits:
         shares, _ = deposit_shares(
             state.x,
             state.m,
             state.h,
-            deposit["position"],
-            float(deposit["energy"]),
-            float(deposit.get("radius", 0.0)),
-            symmetry,
+            deposit.position,
+            float(deposit.energy),
+            float(deposit.radius),
+            state.geometry.symmetry,
         )
         state.u += shares / state.m

@@ -51,7 +51,7 @@ SWEEP_KEYS = {
 }
 FINISHED = ("done", "failed")  # a point in this state is not run again
 COLUMNS = ("point", "status", "reason", "outcome", "outcome_reason", "n_particles", "steps",
-           "wall_s", "mean_neighbours", "energy_error")  # fmt: skip
+           "wall_s", "mean_neighbours", "energy_error", "failure_code")  # fmt: skip
 
 
 @dataclass(frozen=True)

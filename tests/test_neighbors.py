@@ -1,7 +1,6 @@
 import numpy as np
 import pytest
-
-from fvsph_cli.neighbors import find_neighbors, find_neighbors_brute
+from neighbor_reference import find_neighbors, find_neighbors_brute
 
 
 def _same(a, b, n_real):

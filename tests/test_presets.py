@@ -6,7 +6,7 @@ import pytest
 
 from fvsph_cli.analysis.cj import JWL, cj_jwl
 from fvsph_cli.case import loads_case
-from fvsph_cli.presets import CHECKED, PRESETS, PUBLISHED_P_CJ
+from fvsph_cli.eos.jwl import CHECKED, PRESETS, PUBLISHED_P_CJ
 
 # the handbook marks HMX's P_CJ as estimated: its JWL fit gives 40.0 GPa against 42.0
 P_CJ_TOLERANCE = {"HMX": 0.06}

@@ -30,10 +30,16 @@ ROWS = {
 }
 
 
-@pytest.mark.parametrize("name", list(ROWS))
+STABILITY_ROWS = ("stable", "degraded", "failed")  # slow: make test-all
+
+
+@pytest.mark.parametrize(
+    "name",
+    [pytest.param(n, marks=pytest.mark.slow) if n in STABILITY_ROWS else n for n in ROWS],
+)
 def test_a_table_row_reproduces(name):
     table, match = ROWS[name]
     row = pick(table, **match)
-    if name in ("stable", "degraded", "failed"):
+    if name in STABILITY_ROWS:
         assert row["outcome"] == name
     assert differences(row, rerun(row, ROOT)) == []

@@ -61,6 +61,7 @@ def test_snapshot_fields_follow_the_contract(run_case_file, snapshot_fields):
     assert np.allclose(snaps[0]["lighting_time"], snaps[0]["position"][:, 0] / 6930.0)
 
 
+@pytest.mark.slow
 def test_fvsph_is_stable_at_long_travel(run_case_file):
     # 1008 particles: 8 times the paper's travel in spacings; the literal seed equations with
     # the pure programmed burn blow up here (docs/validation.md)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from fvsph_cli.case import CaseError, loads_case
+from fvsph_cli.case.params import case_params
 from fvsph_cli.kernels import kernel_w
 from fvsph_cli.solver.state import build_state
 from fvsph_cli.sources import apply_deposits, deposit_shares, mirror_images
@@ -142,7 +143,7 @@ def test_apply_deposits_without_deposits_changes_nothing():
     case = loads_case(CASE_1D)
     state = build_state(case)
     before = state.u.copy()
-    apply_deposits(state, case)
+    apply_deposits(state, case_params(case))
     assert np.array_equal(state.u, before)
 
 

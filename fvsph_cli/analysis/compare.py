@@ -8,25 +8,33 @@ import numpy as np
 from fvsph_cli.analysis.runs import load_run
 from fvsph_cli.analysis.shocktube import tube_errors, tube_setup
 from fvsph_cli.analysis.slab import slab_metrics, slab_setup
+from fvsph_cli.case.params import case_params
+from fvsph_cli.eos import Material
+from fvsph_cli.methods import method_for
 
 
 def method_label(case: dict) -> str:
-    solver = case["solver"]
-    if solver["method"] == "fvsph" and solver["fvsph"]["form"] != "consistent":
-        return f"fvsph-{solver['fvsph']['form']}"
-    return solver["method"]
+    """The method's name in reports (e.g. fvsph-literal), from its registry entry."""
+    return method_for(case_params(case).solver).label()
+
+
+def explosives(case: dict) -> list[Material]:
+    """The case's explosive materials, in the order of [materials]."""
+    mats = [Material.from_case(name, m) for name, m in case["materials"].items()]
+    return [m for m in mats if m.explosive]
 
 
 def charge_metrics(snap: dict, case: dict) -> dict:
     """2D/3D explosive run: maxima over the charge and on its axis (analysis.cutplane), and
-    the largest pressure against the JWL CJ pressure of the first explosive material."""
-    from fvsph_cli.analysis.cj import JWL, cj_jwl
+    the largest pressure against the CJ pressure of the first explosive material."""
     from fvsph_cli.analysis.cutplane import charge_maxima
 
     out = charge_maxima(snap, case)
-    name, mat = next((k, m) for k, m in case["materials"].items() if m["eos"] == "jwl")
-    cj = cj_jwl(JWL.from_case(mat))
-    out.update(material=name, cj_pressure=cj.p, cj_pressure_error=out["max_pressure"] / cj.p - 1)
+    first = explosives(case)[0]
+    cj = first.cj_state()
+    out.update(
+        material=first.name, cj_pressure=cj.p, cj_pressure_error=out["max_pressure"] / cj.p - 1
+    )
     return out
 
 
@@ -57,11 +65,9 @@ def run_metrics(outdir: Path) -> dict:
         from fvsph_cli.analysis.sedov import sedov_metrics
 
         base.update(kind="blast", final=sedov_metrics(snaps[-1], case))
-    elif any(m["eos"] == "jwl" for m in case["materials"].values()) and (
-        case["domain"]["dimension"] > 1
-    ):
+    elif explosives(case) and case["domain"]["dimension"] > 1:
         base.update(kind="charge", final=charge_metrics(snaps[-1], case))
-    elif any(m["eos"] == "jwl" for m in case["materials"].values()):
+    elif explosives(case):
         setup = slab_setup(case)
         per_time = [slab_metrics(s, setup) for s in snaps if s["time"] > setup.t_det]
         final = per_time[-1]

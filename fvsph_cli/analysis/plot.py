@@ -11,6 +11,9 @@ import numpy as np  # noqa: E402
 from fvsph_cli.analysis.runs import load_run  # noqa: E402
 from fvsph_cli.analysis.shocktube import exact_tube, tube_setup  # noqa: E402
 from fvsph_cli.analysis.slab import slab_setup  # noqa: E402
+from fvsph_cli.case.params import case_params  # noqa: E402
+from fvsph_cli.eos import eos_module  # noqa: E402
+from fvsph_cli.methods import method_for  # noqa: E402
 
 PANELS = (
     ("density", "density (kg/m³)", 1.0),
@@ -21,6 +24,15 @@ PANELS = (
 
 def _field(snap: dict, name: str) -> np.ndarray:
     return snap["velocity"][:, 0] if name == "velocity" else snap[name]
+
+
+def _method_title(case: dict) -> str:
+    return method_for(case_params(case).solver).description()
+
+
+def explosives(case: dict) -> list[str]:
+    """Names of the case's explosive materials."""
+    return [n for n, m in case["materials"].items() if eos_module(m["eos"]).EXPLOSIVE]
 
 
 def plot_slab(outdir: Path, png: Path, title: str | None = None) -> Path:
@@ -65,10 +77,7 @@ def plot_slab(outdir: Path, png: Path, title: str | None = None) -> Path:
         ax.grid(alpha=0.3)
     axes[0].legend(loc="upper left", fontsize=8)
     axes[-1].set_xlabel("x (mm)")
-    solver = case["solver"]
-    method = solver["method"] + (
-        f" ({solver['fvsph']['form']})" if solver["method"] == "fvsph" else ""
-    )
+    method = _method_title(case)
     n = sum(len(s["id"]) for s in snaps[:1])
     axes[0].set_title(title or f"{case.get('title', '')}: {method}, {n} particles")
     fig.tight_layout()
@@ -116,7 +125,7 @@ def plot_run(
     """Pick the figure that fits the run: a detonation slab, a shock tube, or (2D/3D) a cut
     plane through the axis at the chosen times."""
     case, _ = load_run(outdir)
-    has_jwl = any(m["eos"] == "jwl" for m in case["materials"].values())
+    has_jwl = bool(explosives(case))
     if case["domain"]["dimension"] != 1:
         from fvsph_cli.analysis.cutplane import DEFAULT_FIELDS, plot_cut
 

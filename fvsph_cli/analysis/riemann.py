@@ -1,7 +1,12 @@
-"""Exact Riemann solver for the 1D Euler equations of an ideal gas (Toro 2009, chapter 4).
+"""Exact Riemann solver for the 1D Euler equations of an ideal gas (Toro 2009, chapter 4), and
+of a stiffened gas p = (gamma - 1) rho e - gamma p_inf.
 
 Units are whatever the inputs use (SI in fvsph): density, velocity, pressure; the specific
-internal energy returned is e = p / ((gamma - 1) rho). Both sides share one gamma.
+internal energy returned is e = (p + gamma p_inf) / ((gamma - 1) rho). Both sides share one
+gamma and p_inf. A stiffened gas is an ideal gas in p + p_inf: with that pressure the mass,
+momentum and energy equations are the ideal gas's (p_inf is constant, so its gradient and time
+derivative vanish), and so are the wave relations (e.g. Ivings, Causon & Toro 1998, Int. J.
+Numer. Meth. Fluids 28, 395): `exact_riemann` solves the ideal-gas problem in p + p_inf.
 """
 
 from __future__ import annotations
@@ -157,11 +162,14 @@ def exact_riemann(
     x: ArrayLike,
     t: float,
     x0: float = 0.0,
+    p_inf: float = 0.0,
 ) -> dict[str, np.ndarray]:
-    """Exact solution rho, u, p, e at positions x and time t > 0, diaphragm at x0."""
+    """Exact solution rho, u, p, e at positions x and time t > 0, diaphragm at x0; a
+    stiffened gas with p_inf > 0 (module docstring)."""
     if t <= 0.0:
         raise ValueError("t must be > 0")
     g = gamma
+    p_l, p_r = p_l + p_inf, p_r + p_inf  # the equivalent ideal gas
     s = solve(rho_l, u_l, p_l, rho_r, u_r, p_r, g)
     xi = (np.atleast_1d(np.asarray(x, dtype=float)) - x0) / t
     cl, cr = np.sqrt(g * p_l / rho_l), np.sqrt(g * p_r / rho_r)
@@ -179,7 +187,7 @@ def exact_riemann(
         if np.any(fan):
             rf, uf, pf = _fan(xi[fan], rk, uk, ck, g, 1.0 if left else -1.0)
             rho[fan], u[fan], p[fan] = rf, uf, pk * pf
-    return {"rho": rho, "u": u, "p": p, "e": p / ((g - 1.0) * rho)}
+    return {"rho": rho, "u": u, "p": p - p_inf, "e": p / ((g - 1.0) * rho) + p_inf / rho}
 
 
 def exact_vacuum(

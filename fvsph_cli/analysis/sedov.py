@@ -51,6 +51,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import quad, solve_ivp
 
+from fvsph_cli.eos import eos_module
+
 LAM_MIN = 1e-2  # inner end of the ODE integration; the centre's power laws beyond
 _AREA = {1: 2.0, 2: 2.0 * math.pi, 3: 4.0 * math.pi}  # d(volume) = A_d r^(d-1) dr
 _VOLUME = {1: 2.0, 2: math.pi, 3: 4.0 * math.pi / 3.0}  # volume of the ball = V_d R^d
@@ -225,7 +227,8 @@ def sedov_setup(case: dict) -> SedovSetup:
     if len(materials) != 1 or len(rhos) != 1:
         raise ValueError("Sedov analysis needs one ideal-gas material at one density")
     mat = case["materials"][materials.pop()]
-    if mat["eos"] != "ideal_gas":
+    form = eos_module(mat["eos"]).stiffened_form(mat)  # an ideal gas: (gamma, p_inf = 0)
+    if form is None or form[1] != 0.0:
         raise ValueError("Sedov analysis needs an ideal-gas material")
     dim = int(case["domain"]["dimension"])
     symmetry = tuple(case["domain"]["symmetry"])

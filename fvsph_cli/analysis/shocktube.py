@@ -1,5 +1,6 @@
-"""Error norms of a 1D ideal-gas shock tube (two bodies meeting at a diaphragm) against the
-exact Riemann solution, or of one ideal-gas body's free expansion into vacuum (its right end,
+"""Error norms of a 1D shock tube of an ideal or stiffened gas (two bodies meeting at a
+diaphragm) against the exact Riemann solution, or of one ideal-gas body's free expansion into
+vacuum (its right end,
 against the exact rarefaction into vacuum; the window runs from half the body's length left of
 its end up to where the exact fan's density is 13 % of the initial one, x1 + c0 t at
 gamma = 1.4: the thin tip ahead, which no kernel resolves, is left out).
@@ -15,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fvsph_cli.analysis.riemann import exact_riemann, exact_vacuum
+from fvsph_cli.eos import eos_module
 
 
 @dataclass(frozen=True)
@@ -24,6 +26,7 @@ class TubeSetup:
     gamma: float
     x0: float  # diaphragm (or the gas's free end), m
     window: tuple[float, float]  # where the norms are taken (vacuum: the right end grows)
+    p_inf: float = 0.0  # stiffened gas: p = (gamma - 1) rho e - gamma p_inf
 
     def window_at(self, t: float) -> tuple[float, float]:
         if self.right is not None:
@@ -33,33 +36,37 @@ class TubeSetup:
 
 
 def tube_setup(case: dict, window: tuple[float, float] | None = None) -> TubeSetup:
-    """The Riemann problem posed by a 1D case of two ideal-gas bodies side by side, or by one
-    ideal-gas body with vacuum on its right."""
+    """The Riemann problem posed by a 1D case of two bodies of one ideal or stiffened gas side
+    by side, or by one ideal-gas body with vacuum on its right."""
     bodies = sorted(case["bodies"], key=lambda b: b["shape"]["x0"])
     if case["domain"]["dimension"] != 1 or len(bodies) not in (1, 2):
         raise ValueError("shock-tube analysis needs a 1D case of one or two bodies")
     mats = [case["materials"][b["material"]] for b in bodies]
-    if any(m["eos"] != "ideal_gas" for m in mats) or mats[0]["gamma"] != mats[-1]["gamma"]:
-        raise ValueError("shock-tube analysis needs ideal-gas bodies with one gamma")
+    forms = {eos_module(m["eos"]).stiffened_form(m) for m in mats}
+    if None in forms or len(forms) != 1:
+        raise ValueError("shock-tube analysis needs bodies of one ideal or stiffened gas")
+    gamma, p_inf = forms.pop()
     if len(bodies) == 1:
+        if p_inf != 0.0:
+            raise ValueError("expansion into vacuum needs an ideal gas")
         shape, body = bodies[0]["shape"], bodies[0]
         lo = shape["x1"] - 0.5 * (shape["x1"] - shape["x0"])
         left = (body["rho"], body["v"][0], body["p"])
-        return TubeSetup(left, None, float(mats[0]["gamma"]), float(shape["x1"]), (lo, lo))
+        return TubeSetup(left, None, gamma, float(shape["x1"]), (lo, lo))
     left, right = ((b["rho"], b["v"][0], b["p"]) for b in bodies)
     x0 = bodies[0]["shape"]["x1"]
     if window is None:
         # half the shorter of the two chambers on each side of the diaphragm
         half = 0.5 * min(x0 - bodies[0]["shape"]["x0"], bodies[1]["shape"]["x1"] - x0)
         window = (x0 - half, x0 + half)
-    return TubeSetup(tuple(left), tuple(right), float(mats[0]["gamma"]), float(x0), window)
+    return TubeSetup(tuple(left), tuple(right), gamma, float(x0), window, p_inf)
 
 
 def exact_tube(setup: TubeSetup, x: np.ndarray, t: float) -> dict[str, np.ndarray]:
     """The exact solution of the setup's problem (Riemann or expansion into vacuum)."""
     if setup.right is None:
         return exact_vacuum(*setup.left, setup.gamma, x, t, setup.x0)
-    return exact_riemann(*setup.left, *setup.right, setup.gamma, x, t, setup.x0)
+    return exact_riemann(*setup.left, *setup.right, setup.gamma, x, t, setup.x0, setup.p_inf)
 
 
 def line_volumes(x: np.ndarray) -> np.ndarray:

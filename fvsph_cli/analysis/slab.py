@@ -2,16 +2,18 @@
 
 Metrics (relative L1 over the particles behind the exact front, as issue 6 defines them):
   l1_q = sum_i |q_i - q_exact(x_i)| / sum_i |q_exact(x_i)|, q in density, velocity, pressure.
-The exact solution is the Taylor wave on the JWL CJ isentrope with the case's lit-end boundary
-(rigid wall if domain.symmetry has "x", else free), lit at the first detonator.
+The exact solution is the Taylor wave on the CJ isentrope of the explosive's products (its EOS
+module's `products`: JWL) with the case's lit-end boundary (rigid wall if domain.symmetry has
+"x", else free), lit at the first detonator.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
-from fvsph_cli.analysis.cj import JWL, CJState, cj_jwl, cj_k_model
+from fvsph_cli.analysis.cj import JWL, CJState, cj_k_model
 from fvsph_cli.analysis.taylor import TaylorWave
+from fvsph_cli.eos import eos_module
 
 
 @dataclass(frozen=True)
@@ -31,16 +33,18 @@ def slab_setup(case: dict) -> SlabSetup:
     """Theory for a 1D slab case: one explosive body lit by its first detonator at one end."""
     if case["domain"]["dimension"] != 1:
         raise ValueError("slab analysis needs a 1D case")
-    body = next(b for b in case["bodies"] if case["materials"][b["material"]]["eos"] == "jwl")
-    mat = case["materials"][body["material"]]
-    jwl = JWL.from_case(mat)
+    mats = case["materials"]
+    body = next(b for b in case["bodies"] if eos_module(mats[b["material"]]["eos"]).EXPLOSIVE)
+    mat = mats[body["material"]]
+    module = eos_module(mat["eos"])
+    jwl = module.products(mat)
     det = case["detonators"][0]
     x_det = float(det["position"][0])
     wall = "x" in case["domain"]["symmetry"] and abs(x_det) < 1e-12
-    cj = cj_jwl(jwl)
+    cj = module.cj_state(mat)
     return SlabSetup(
         jwl=jwl,
-        D_burn=float(mat["D"]),
+        D_burn=module.detonation_speed(mat),
         x_det=x_det,
         t_det=float(det["time"]),
         wall=wall,

@@ -6,8 +6,8 @@ converging) or crashed. `degraded`: the run reached its end time but beyond one 
 thresholds below; an SPH run that overshoots the CJ pressure by 25 %, loses 1 % of its
 energy or rings behind the front is bounded but not to be trusted. `stable`: neither.
 
-Input: one row of `fvsph sweep` (`sweep.point_row`): the summary's status and reason, its
-energy error, and the error metrics of `fvsph compare`.
+Input: one row of `fvsph sweep` (`sweep.point_row`): the summary's status, failure code and
+reason, its energy error, and the error metrics of `fvsph compare`.
 """
 
 from __future__ import annotations
@@ -25,21 +25,21 @@ THRESHOLDS = {
     "pressure_oscillation": 1.0,
 }
 SIGNED = ("pressure_oscillation",)  # only too much counts (a smoother profile is no failure)
-FAILURES = (  # summary reason fragment -> reason tag
-    ("non-finite", "non-finite values"),
-    ("non-positive rho", "negative density"),
-    ("non-positive h", "negative h"),
-    ("h collapsed", "h collapsed"),
-    ("time step", "stalled time step"),
-    ("did not converge", "rho/h iteration did not converge"),
-)
+TAGS = {  # summary failure_code (fvsph_cli/solver/failures.py) -> reason tag
+    "non_finite": "non-finite values",
+    "non_positive_density": "negative density",
+    "non_positive_h": "negative h",
+    "h_collapsed": "h collapsed",
+    "dt_floor": "stalled time step",
+    "not_converged": "rho/h iteration did not converge",
+}
 
 
 def classify(row: dict) -> tuple[str, str]:
     """(outcome, reason) of a run's row; the reason names the check or the metric."""
     status, reason = row.get("status"), str(row.get("reason", ""))
     if status == "failed":
-        tag = next((t for frag, t in FAILURES if frag in reason), "failed")
+        tag = TAGS.get(row.get("failure_code"), "failed")
         return "failed", f"{tag}: {reason}"
     if status != "done":
         return "failed", f"crash: {reason or status}"

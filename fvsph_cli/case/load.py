@@ -19,6 +19,8 @@ from typing import Any
 
 import tomli_w
 
+from fvsph_cli.eos import eos_module
+
 from . import schema
 from .errors import CaseError
 from .schema import BOOL, FLOAT, INT, OMIT, STR, VECTOR, Array, Derived, Key, Map, Node, Table
@@ -55,18 +57,34 @@ def load_case(path: str | Path, overrides: Iterable[str] = ()) -> dict:
     return loads_case(text, overrides, source)
 
 
-def loads_case(text: str, overrides: Iterable[str] = (), source: str = "<string>") -> dict:
-    """Like `load_case`, from TOML text; `source` names it in error messages."""
+def loads_case(
+    text: str, overrides: Iterable[str] = (), source: str = "<string>", written: bool = False
+) -> dict:
+    """Like `load_case`, from TOML text; `source` names it in error messages. `written`: the
+    text is a resolved case an earlier version wrote (OUTDIR/case.toml): keys removed since,
+    which it could not but hold, are dropped instead of refused."""
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise CaseError(f"TOML syntax error: {exc}", source=source) from exc
+    if written:
+        _drop_removed(raw)
     overrides = list(overrides)
     raw = apply_overrides(raw, overrides)
     try:
         return _Validator(source).resolve(raw)
     except CaseError as exc:
         raise _blame_override(exc, overrides) from None
+
+
+def _drop_removed(raw: dict) -> None:
+    for key in schema.REMOVED:
+        *parents, last = key.split(".")
+        table = raw
+        for part in parents:
+            table = table.get(part, {}) if isinstance(table, dict) else {}
+        if isinstance(table, dict):
+            table.pop(last, None)
 
 
 def apply_overrides(raw: dict, overrides: Iterable[str]) -> dict:
@@ -241,7 +259,8 @@ class _Validator:
     def unknown(self, raw: dict, names: list[str], path: KeyPath, where: str) -> None:
         for name in raw:
             if name not in names:
-                problem = f"unknown key{where}{_suggest(name, names)}"
+                key = dotted(p for p in path + (name,) if isinstance(p, str))
+                problem = schema.REMOVED.get(key) or f"unknown key{where}{_suggest(name, names)}"
                 self.fail(path + (name,), problem, None, ", ".join(names))
 
     def variant(self, raw: dict, table: Table, path: KeyPath) -> schema.Variant:
@@ -389,7 +408,11 @@ def _finish_body(v: _Validator, body: dict, path: KeyPath) -> dict:
         v.fail(path + ("material",), "no such material", body["material"], names)
     _resolve_count(v, body, path)
     material = materials[body["material"]]
-    _INITIAL_STATE[material["eos"]](v, body, material, path)
+
+    def fail(key: tuple, problem: str, value: Any = None, allowed: str = "") -> None:
+        v.fail(path + key, problem, value, allowed)
+
+    eos_module(material["eos"]).initial_state(body, material, fail)
     body.setdefault("v", [0.0] * v.dimension)
     return _ordered(body, schema.BODY)
 
@@ -441,35 +464,6 @@ def _finish_shape(v: _Validator, shape: dict, path: KeyPath) -> dict:
     return shape
 
 
-def _jwl_state(v: _Validator, body: dict, material: dict, path: KeyPath) -> None:
-    if body.get("p", 0.0) != 0.0:
-        problem = "not allowed on an explosive (jwl) body: pressure follows from the EOS and burn"
-        v.fail(path + ("p",), problem, body["p"], "omit p (or 0.0)")
-    body["p"] = 0.0
-    body.setdefault("rho", material["rho0"])
-    body.setdefault("u", material["e0"])
-
-
-def _ideal_gas_state(v: _Validator, body: dict, material: dict, path: KeyPath) -> None:
-    rho = body.setdefault("rho", material["rho0"])
-    gm1 = material["gamma"] - 1.0
-    if "p" in body and "u" in body:
-        if not math.isclose(body["p"], gm1 * rho * body["u"], rel_tol=1e-9, abs_tol=0.0):
-            given = {"p": body["p"], "u": body["u"]}
-            v.fail(path, "give p or u, not both (they disagree)", given, "p or u")
-    elif "u" in body:
-        body["p"] = gm1 * rho * body["u"]
-    else:
-        body.setdefault("p", material["p0"])
-        body["u"] = body["p"] / (gm1 * rho)
-
-
-_INITIAL_STATE: dict[str, Callable[[_Validator, dict, dict, KeyPath], None]] = {
-    "jwl": _jwl_state,
-    "ideal_gas": _ideal_gas_state,
-}
-
-
 def _finish_detonator(v: _Validator, det: dict, path: KeyPath) -> dict:
     if det["kind"] != "plane":
         return det
@@ -486,14 +480,15 @@ def _check_detonators(v: _Validator, detonators: list, path: KeyPath) -> list:
     explosive = [
         (i, b["material"])
         for i, b in enumerate(v.root["bodies"])
-        if materials[b["material"]]["eos"] in schema.EXPLOSIVE_EOS
+        if eos_module(materials[b["material"]]["eos"]).EXPLOSIVE
     ]
     if explosive and not detonators:
         i, name = explosive[0]
         problem = f"explosive body bodies.{i} (material {name!r}) would never light"
         v.fail(path, problem, detonators, "at least one [[detonators]] entry")
     if detonators and not explosive:
-        problem = "detonators given but no body is explosive (eos = 'jwl')"
+        names = " or ".join(repr(n) for n in schema.EXPLOSIVE_EOS)
+        problem = f"detonators given but no body is explosive (eos = {names})"
         v.fail(path, problem, None, "no [[detonators]] without an explosive body")
     return detonators
 

@@ -1,205 +1,55 @@
 """The case-file schema: every key with its type, default, unit, bounds and meaning.
 
-The schema is plain data: a `Key` is one value, a `Table` a set of keys (optionally with
-`Variant`s chosen by a tag key such as ``kind`` or ``eos``), a `Map` a table of named tables
-(``[materials.NAME]``) and an `Array` an array of tables (``[[bodies]]``).  The loader in
-``load.py`` walks this data; rules that tie several tables together live there.
+The schema is plain data (`keys.py`): a `Key` is one value, a `Table` a set of keys
+(optionally with `Variant`s chosen by a tag key such as ``kind`` or ``eos``), a `Map` a table of
+named tables (``[materials.NAME]``) and an `Array` an array of tables (``[[bodies]]``). The
+loader in ``load.py`` walks this data; rules that tie several tables together live there.
 
+Equations of state and SPH methods declare their own keys in their modules
+(`fvsph_cli/eos/*.py`, `fvsph_cli/methods/*.py`); this module gathers them from the registries.
 Adding a key is one `Key(...)` entry; adding a shape kind is one `Variant(...)` in `SHAPE_KINDS`.
 
-``python -m fvsph_cli.case.schema > docs/case-reference.md`` writes the reference manual.
+``python -m fvsph_cli.case.schema > docs/case-reference.md`` writes the reference manual
+(`reference.py`).
 """
 
 from __future__ import annotations
 
-import json
-import math
-import re
 import sys
-from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from collections.abc import Callable
 from typing import Any
 
-from fvsph_cli.presets import PRESETS as _PRESETS
+from fvsph_cli.burn import MODELS as BURN_MODELS
+from fvsph_cli.case.keys import (  # noqa: F401 (the building blocks, re-exported)
+    BOOL,
+    FLOAT,
+    FLOATS,
+    INT,
+    OMIT,
+    REQUIRED,
+    SCALAR_TYPES,
+    STR,
+    STRS,
+    VECTOR,
+    Array,
+    Bounds,
+    Derived,
+    Key,
+    Map,
+    Node,
+    Table,
+    Variant,
+)
+from fvsph_cli.eos import EOS_MODULES, explosive_names
+from fvsph_cli.eos import presets as _eos_presets
+from fvsph_cli.geometry.lattice import GENERATORS as LATTICES
+from fvsph_cli.methods import METHODS, parameter_tables
 
-
-class _Marker:
-    def __init__(self, name: str) -> None:
-        self.name = name
-
-    def __repr__(self) -> str:
-        return self.name
-
-
-REQUIRED = _Marker("REQUIRED")  # the key must be given
-OMIT = _Marker("OMIT")  # optional; absent from the resolved case unless given
-
-
-@dataclass(frozen=True)
-class Derived:
-    """A default the loader computes from other values; `text` says how."""
-
-    text: str
-
-
-STR, INT, FLOAT, BOOL = "str", "int", "float", "bool"
-STRS, FLOATS, VECTOR = "list[str]", "list[float]", "vector"  # vector: `dimension` floats
-SCALAR_TYPES = {
-    STR: STR,
-    INT: INT,
-    FLOAT: FLOAT,
-    BOOL: BOOL,
-    STRS: STR,
-    FLOATS: FLOAT,
-    VECTOR: FLOAT,
+EXPLOSIVE_EOS = explosive_names()  # bodies of these materials are explosives, need a detonator
+# keys that were accepted and never read, and were removed: path -> what to do instead
+REMOVED = {
+    "solver.kernel": "removed: it was never read (the cubic spline is the only kernel); delete it",
 }
-
-_INTERVAL = re.compile(r"^([\[(])\s*([^,\s]+)\s*,\s*([^,\s]+)\s*([\])])$")
-
-
-@dataclass(frozen=True)
-class Bounds:
-    """A closed, open or half-open interval; infinite ends are written ``inf``."""
-
-    lo: float
-    hi: float
-    lo_closed: bool
-    hi_closed: bool
-
-    @classmethod
-    def parse(cls, text: str) -> Bounds:
-        match = _INTERVAL.match(text)
-        if not match:
-            raise ValueError(f"bad interval {text!r}")
-        left, lo, hi, right = match.groups()
-        return cls(float(lo), float(hi), left == "[", right == "]")
-
-    def contains(self, x: float) -> bool:
-        above = x >= self.lo if self.lo_closed else x > self.lo
-        below = x <= self.hi if self.hi_closed else x < self.hi
-        return above and below
-
-    def describe(self) -> str:
-        """``> 0``, ``>= 0`` or ``in (0, 2]``."""
-        if math.isinf(self.hi):
-            return (">= " if self.lo_closed else "> ") + _num(self.lo)
-        left = "[" if self.lo_closed else "("
-        right = "]" if self.hi_closed else ")"
-        return f"in {left}{_num(self.lo)}, {_num(self.hi)}{right}"
-
-
-def _num(x: float) -> str:
-    return str(int(x)) if x == int(x) and abs(x) < 1e15 else repr(x)
-
-
-@dataclass(frozen=True)
-class Key:
-    """One value: `type` is one of STR, INT, FLOAT, STRS, FLOATS, VECTOR."""
-
-    name: str
-    type: str
-    default: Any = REQUIRED
-    unit: str = ""
-    doc: str = ""
-    bounds: str = ""  # interval for numbers (each element of a list), e.g. "(0, 2]"
-    choices: tuple[str, ...] = ()  # allowed strings (each element of a list)
-    unique: bool = False  # lists: no value twice
-
-    def __post_init__(self) -> None:
-        if self.type not in SCALAR_TYPES:
-            raise ValueError(f"key {self.name!r}: unknown type {self.type!r}")
-        if self.bounds:
-            Bounds.parse(self.bounds)
-
-    @property
-    def required(self) -> bool:
-        return self.default is REQUIRED
-
-    @property
-    def interval(self) -> Bounds | None:
-        return Bounds.parse(self.bounds) if self.bounds else None
-
-    def allowed(self, dimension: int | None = None) -> str:
-        """What the key accepts, in words (used in errors and in the reference)."""
-        if self.type == VECTOR:
-            count = "`dimension`" if dimension is None else str(dimension)
-            return f"list of {count} float" + ("" if count == "1" else "s")
-        if self.type in (STRS, FLOATS):
-            extra = ", no duplicates" if self.unique else ""
-            return f"list of {self._element_allowed(plural=True)}{extra}"
-        return self._element_allowed()
-
-    def _element_allowed(self, plural: bool = False) -> str:
-        scalar = SCALAR_TYPES[self.type] + ("s" if plural else "")
-        if self.choices:
-            return ", ".join(repr(c) for c in self.choices)
-        if self.interval is not None:
-            return f"{scalar} {self.interval.describe()}"
-        return scalar
-
-
-@dataclass(frozen=True)
-class Variant:
-    """The extra keys of a table whose tag key (``kind``, ``eos``) has the value `name`."""
-
-    name: str
-    doc: str
-    keys: tuple[Key, ...] = ()
-    dims: tuple[int, ...] = (1, 2, 3)  # domain dimensions the variant may be used in
-    increasing: tuple[tuple[str, str], ...] = ()  # (a, b): a < b (element-wise for lists)
-    measure: Callable[[dict], float] | None = None  # shapes: length / area / volume
-
-
-@dataclass(frozen=True)
-class Table:
-    """A TOML table; `tag` names the key (one of `keys`) that selects a `Variant`."""
-
-    name: str
-    doc: str
-    keys: tuple[Node, ...] = ()
-    required: bool = False
-    tag: str = ""
-    variants: tuple[Variant, ...] = ()
-    exclusive: tuple[tuple[str, str], ...] = ()  # give one of each pair (see load.py)
-    notes: tuple[str, ...] = ()  # further rules, for the reference
-
-    def variant(self, name: str) -> Variant:
-        return next(v for v in self.variants if v.name == name)
-
-    def all_names(self) -> list[str]:
-        names = [node.name for node in self.keys]
-        for variant in self.variants:
-            names += [key.name for key in variant.keys if key.name not in names]
-        return names
-
-    def member(self, name: str) -> Node | None:
-        nodes = list(self.keys) + [k for v in self.variants for k in v.keys]
-        return next((node for node in nodes if node.name == name), None)
-
-
-@dataclass(frozen=True)
-class Map:
-    """A table of named tables, ``[NAME.<item-name>]``."""
-
-    name: str
-    doc: str
-    item: Table
-    required: bool = False
-
-
-@dataclass(frozen=True)
-class Array:
-    """An array of tables; required arrays need at least one entry, others default to []."""
-
-    name: str
-    doc: str
-    item: Table
-    required: bool = False
-
-
-Node = Key | Table | Map | Array
-
-EXPLOSIVE_EOS = ("jwl",)  # bodies of these materials are explosives and need a detonator
 
 # --------------------------------------------------------------------------- domain
 
@@ -225,34 +75,9 @@ DOMAIN = Table(
 
 _POSITIVE, _NONNEGATIVE = "(0, inf)", "[0, inf)"
 
-JWL = Variant(
-    "jwl",
-    "Jones-Wilkins-Lee products EOS with a programmed burn.",
-    keys=(
-        Key("rho0", FLOAT, unit="kg/m^3", bounds=_POSITIVE, doc="unreacted density"),
-        Key("A", FLOAT, unit="Pa", bounds=_NONNEGATIVE, doc="JWL coefficient A"),
-        Key("B", FLOAT, unit="Pa", bounds=_NONNEGATIVE, doc="JWL coefficient B"),
-        Key("R1", FLOAT, bounds=_POSITIVE, doc="JWL exponent R1"),
-        Key("R2", FLOAT, bounds=_POSITIVE, doc="JWL exponent R2"),
-        Key("omega", FLOAT, bounds="[0, 2)", doc="JWL Grueneisen coefficient"),
-        Key("e0", FLOAT, unit="J/kg", bounds=_NONNEGATIVE, doc="specific detonation energy"),
-        Key("D", FLOAT, unit="m/s", bounds=_POSITIVE, doc="detonation velocity (programmed burn)"),
-    ),
-)
+EOS_KINDS = tuple(module.VARIANT for module in EOS_MODULES)
 
-IDEAL_GAS = Variant(
-    "ideal_gas",
-    "Ideal gas, p = (gamma - 1) rho u (shock tubes, blast).",
-    keys=(
-        Key("gamma", FLOAT, 1.4, bounds="(1, inf)", doc="ratio of specific heats"),
-        Key("rho0", FLOAT, 1.0, "kg/m^3", "default initial density of bodies", _POSITIVE),
-        Key("p0", FLOAT, 0.0, "Pa", "default initial pressure of bodies", _NONNEGATIVE),
-    ),
-)
-
-EOS_KINDS = (JWL, IDEAL_GAS)
-
-PRESETS: dict[str, dict[str, Any]] = _PRESETS  # fvsph_cli/presets.py: values, source
+PRESETS: dict[str, dict[str, Any]] = _eos_presets()  # each EOS module's, with its source
 
 
 MATERIAL = Table(
@@ -271,7 +96,7 @@ MATERIAL = Table(
             STR,
             OMIT,
             choices=tuple(PRESETS),
-            doc="fill eos and constants from the explosive table (docs/presets.md: values and "
+            doc="fill eos and constants from the preset table (docs/presets.md: values and "
             "source); keys given here override it",
         ),
     ),
@@ -280,6 +105,13 @@ MATERIAL = Table(
 )
 
 MATERIALS = Map("materials", "Materials by name.", MATERIAL, required=True)
+
+
+def _by_eos(key: str) -> str:
+    """How each EOS sets a body's `key` (p or u), for the reference."""
+    parts = [f"{m.NAME.replace('_', ' ')}: {m.BODY_DEFAULTS[key]}" for m in EOS_MODULES]
+    return "; ".join(parts)
+
 
 # --------------------------------------------------------------------------- shapes
 
@@ -438,7 +270,7 @@ BODY = Table(
             "lattice",
             STR,
             "cubic",
-            choices=("cubic", "hcp"),
+            choices=tuple(LATTICES),
             doc="2D/3D particle lattice: 'cubic' (cell-centred on (k + 1/2) spacing, "
             "mirror-symmetric about the origin planes) or 'hcp' (hexagonal close packed, 2D: "
             "hexagonal; not mirror-symmetric); 1D: 'cubic' only (the segment is filled "
@@ -448,7 +280,7 @@ BODY = Table(
         Key(
             "p",
             FLOAT,
-            Derived("jwl: 0 (not settable); ideal gas: material p0, or (gamma - 1) rho u"),
+            Derived(_by_eos("p")),
             "Pa",
             "initial pressure",
             _NONNEGATIVE,
@@ -456,7 +288,7 @@ BODY = Table(
         Key(
             "u",
             FLOAT,
-            Derived("jwl: material e0; ideal gas: p / ((gamma - 1) rho)"),
+            Derived(_by_eos("u")),
             "J/kg",
             "initial specific internal energy",
             _NONNEGATIVE,
@@ -482,10 +314,7 @@ BODY = Table(
         "body, so at the same spacing its particles are exactly the whole body's particles "
         "there (a quarter charge with particles = 77264 / 4 = 19316 has the spacing of the "
         "whole one with 77264). A body entirely on the negative side of a plane is an error.",
-        "Explosive (jwl) bodies: p must be omitted (or 0); pressure follows from the EOS and "
-        "the burn.",
-        "Ideal-gas bodies: give p or u, not both (both are accepted only when they agree, "
-        "p = (gamma - 1) rho u).",
+        *(module.BODY_NOTE for module in EOS_MODULES),
     ),
 )
 
@@ -570,7 +399,7 @@ BURN = Table(
     "burn",
     "The burn model.",
     keys=(
-        Key("model", STR, "programmed", choices=("programmed",), doc="burn model"),
+        Key("model", STR, "programmed", choices=tuple(BURN_MODELS), doc="burn model"),
         Key(
             "ramp",
             FLOAT,
@@ -607,61 +436,11 @@ HEAT = Table(
     ),
 )
 
-FVSPH = Table(
-    "fvsph",
-    "Fully variable smoothing length (method = 'fvsph').",
-    keys=(
-        Key(
-            "form",
-            STR,
-            "consistent",
-            choices=("consistent", "literal"),
-            doc="'literal' = the seed paper's eqs. 11-15 as printed",
-        ),
-        Key(
-            "tolerance",
-            FLOAT,
-            1e-8,
-            bounds="(0, 1e-2]",
-            doc="relative tolerance of the coupled rho/h iteration",
-        ),
-        Key(
-            "max_iterations",
-            INT,
-            100,
-            bounds="[1, 1000]",
-            doc="iteration cap of the rho/h iteration",
-        ),
-    ),
-)
-
-GRADH = Table(
-    "gradh",
-    "Summation density with h from rho by Newton-Raphson (method = 'gradh'; Price 2012).",
-    keys=(
-        Key(
-            "tolerance",
-            FLOAT,
-            1e-6,
-            bounds="(0, 1e-2]",
-            doc="relative change of h at which a particle's Newton iteration stops",
-        ),
-        Key(
-            "max_iterations",
-            INT,
-            30,
-            bounds="[1, 1000]",
-            doc="Newton iteration cap per particle",
-        ),
-    ),
-)
-
 SOLVER = Table(
     "solver",
     "Method and numerical parameters.",
     keys=(
-        Key("method", STR, "fvsph", choices=("standard", "fvsph", "gradh"), doc="SPH formulation"),
-        Key("kernel", STR, "cubic_spline", choices=("cubic_spline",), doc="SPH kernel"),
+        Key("method", STR, "fvsph", choices=tuple(METHODS), doc="SPH formulation"),
         Key("h_factor", FLOAT, 1.5, bounds="[0.5, 5]", doc="h0 = h_factor * spacing"),
         Key("cfl", FLOAT, 0.3, bounds="(0, 2]", doc="Courant number of the time step"),
         Key("t_end", FLOAT, unit="s", bounds=_POSITIVE, doc="end time"),
@@ -676,8 +455,7 @@ SOLVER = Table(
         ),
         VISCOSITY,
         HEAT,
-        FVSPH,
-        GRADH,
+        *parameter_tables(),
     ),
 )
 
@@ -764,125 +542,7 @@ def node_at(parts: list[str]) -> Node | None:
     return node
 
 
-# --------------------------------------------------------------------------- reference
-
-
-def _toml(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, str):
-        return json.dumps(value)
-    if isinstance(value, list):
-        return "[" + ", ".join(_toml(v) for v in value) + "]"
-    return repr(value)
-
-
-def _default_text(node: Node) -> str:
-    if node.required:
-        return "**required**"
-    if not isinstance(node, Key):
-        return "`[]`" if isinstance(node, Array) else "(defaults)"
-    if node.default is OMIT:
-        return "not set"
-    if isinstance(node.default, Derived):
-        return f"*{node.default.text}*"
-    return f"`{_toml(node.default)}`"
-
-
-def _row(node: Node, sections: dict[int, str]) -> str:
-    if isinstance(node, Key):
-        kind, unit, allowed, doc = node.type, node.unit, node.allowed(), node.doc
-    else:
-        item = node.item if isinstance(node, (Map, Array)) else node
-        kind = {Table: "table", Map: "tables", Array: "array of tables"}[type(node)]
-        unit, allowed = "", f"see `{sections[id(item)]}`"
-        doc = node.doc
-    cells = (f"`{node.name}`", kind, _default_text(node), unit or "-", allowed, doc)
-    return "| " + " | ".join(c.replace("|", "/") for c in cells) + " |"
-
-
-def _heading(path: str, node: Node) -> str:
-    if isinstance(node, Map):
-        return f"[{path}.NAME]"
-    if isinstance(node, Array) and "." not in path:
-        return f"[[{path}]]"
-    return f"[{path}]" if path else "top level"
-
-
-def _walk(node: Node, path: str = "") -> Iterator[tuple[str, Table]]:
-    """(heading, table) for every table of the schema, parents first."""
-    table = node.item if isinstance(node, (Map, Array)) else node
-    if not isinstance(table, Table):
-        return
-    yield _heading(path, node), table
-    members = list(table.keys) + [k for v in table.variants for k in v.keys]
-    for child in members:
-        yield from _walk(child, f"{path}.{child.name}" if path else child.name)
-
-
-def _keys_table(keys: tuple[Node, ...], sections: dict[int, str]) -> list[str]:
-    head = ["| key | type | default | unit | allowed | meaning |", "|---|---|---|---|---|---|"]
-    return head + [_row(k, sections) for k in keys]
-
-
-def _section(heading: str, table: Table, sections: dict[int, str]) -> list[str]:
-    lines = [f"## `{heading}`" if heading != "top level" else "## Top level", "", table.doc, ""]
-    if table.keys:
-        lines += _keys_table(table.keys, sections) + [""]
-    for variant in table.variants:
-        lines += [f'### {table.tag} = "{variant.name}"', "", variant.doc]
-        if variant.dims != (1, 2, 3):
-            lines += ["", f"Dimensions: {', '.join(str(d) for d in variant.dims)}."]
-        lines.append("")
-        if variant.keys:
-            lines += _keys_table(variant.keys, sections) + [""]
-    lines += [f"- {note}" for note in table.notes] + ([""] if table.notes else [])
-    return lines
-
-
-_INTRO = """\
-# Case file reference
-
-Generated from `fvsph_cli/case/schema.py` by
-`python -m fvsph_cli.case.schema > docs/case-reference.md`; do not edit by hand.
-
-A case is a TOML file in SI units. Every table may be omitted (its defaults apply) except
-`[materials.NAME]`, `[[bodies]]` and `solver.t_end`. Rules for every key:
-
-- unknown keys are errors (the message names the full key path and suggests a close name);
-- integers are accepted where a float is expected; floats are not accepted for integers;
-  true/false is not a number; nan and inf are rejected everywhere;
-- `fvsph run CASE --set key.path=value` changes one key before validation: the value is read
-  as a TOML value, or else taken as a bare string; integer parts index lists
-  (`bodies.0.spacing`). Setting one key of an exclusive pair (particles / spacing,
-  every / times) removes the other.
-
-The resolved case (written to `OUTDIR/case.toml`) has every default filled in and loads again
-to the same values.
-"""
-
-
-def _presets() -> list[str]:
-    lines = ["## Material presets", ""]
-    for name, values in PRESETS.items():
-        body = ", ".join(f"{k} = {_toml(v)}" for k, v in values.items())
-        lines += [f'- `preset = "{name}"`: {body}']
-    return lines + [""]
-
-
-def reference_markdown() -> str:
-    """The Markdown reference of the whole schema."""
-    found = list(_walk(ROOT))
-    sections: dict[int, str] = {}
-    for heading, table in found:
-        sections.setdefault(id(table), heading)
-    lines = _INTRO.splitlines() + [""]
-    for heading, table in found:
-        if sections[id(table)] == heading:
-            lines += _section(heading, table, sections)
-    lines += _presets()
-    return "\n".join(lines).rstrip() + "\n"
-
-
 if __name__ == "__main__":
+    from fvsph_cli.case.reference import reference_markdown
+
     sys.stdout.write(reference_markdown())

@@ -1,66 +1,77 @@
-"""Equations of state, dispatched per material from a flat parameter table.
+"""The equations of state: one module each (the parts every one declares: `eos/base.py`).
 
-Row layout of the material table (float64, one row per material), see `material_row`.
+`EOS_MODULES` is the registry; its order is the order of the case reference. Adding an EOS is
+one module here and one entry in `EOS_MODULES`. The solver, the case validation and the
+analysis ask the module (`eos_module(name)`), never test an EOS's name.
 """
 
-import math
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import ModuleType
+from typing import Any
 
 import numpy as np
-from numba import njit
 
-from fvsph_cli.eos.ideal_gas import ideal_gas_pressure, ideal_gas_sound_speed_sq
-from fvsph_cli.eos.jwl import jwl_pressure, jwl_sound_speed_sq
+from fvsph_cli.eos import ideal_gas, jwl
+from fvsph_cli.eos.base import CJState
 
-EOS_JWL = 0
-EOS_IDEAL_GAS = 1
-# column indices of a material row
-COL_EOS, COL_RHO0, COL_A, COL_B, COL_R1, COL_R2, COL_OMEGA, COL_E0, COL_D, COL_GAMMA = range(10)
-N_COLS = 10
+EOS_MODULES: tuple[ModuleType, ...] = (jwl, ideal_gas)
+BY_NAME: dict[str, ModuleType] = {m.NAME: m for m in EOS_MODULES}
+__all__ = ["BY_NAME", "CJState", "EOS_MODULES", "Material", "eos_module", "presets"]
 
 
-def material_row(mat: dict) -> np.ndarray:
-    """Flat float64 parameter row of one resolved material table."""
-    row = np.zeros(N_COLS)
-    if mat["eos"] == "jwl":
-        row[COL_EOS] = EOS_JWL
-        for col, key in (
-            (COL_RHO0, "rho0"),
-            (COL_A, "A"),
-            (COL_B, "B"),
-            (COL_R1, "R1"),
-            (COL_R2, "R2"),
-            (COL_OMEGA, "omega"),
-            (COL_E0, "e0"),
-            (COL_D, "D"),
-        ):
-            row[col] = mat[key]
-    else:
-        row[COL_EOS] = EOS_IDEAL_GAS
-        row[COL_RHO0] = mat["rho0"]
-        row[COL_GAMMA] = mat["gamma"]
-    return row
+def eos_module(name: str) -> ModuleType:
+    """The module of `eos = name`; a name no module declares is an error, never a default."""
+    try:
+        return BY_NAME[name]
+    except KeyError:
+        raise ValueError(f"unknown equation of state {name!r}; known: {list(BY_NAME)}") from None
 
 
-@njit(cache=True)
-def eos_pressure_sound(params, rho, e, lam):
-    """(p, c) of one particle. Explosive pressure is lam * p_JWL (programmed burn, DESIGN §4.1).
-
-    The sound speed of explosive is that of the products at (rho, e) whatever lam is: unlit
-    explosive would otherwise have c = 0 and no time-step limit (a floor the prototype needed).
-    """
-    if params[COL_EOS] == EOS_JWL:
-        a = (params[COL_RHO0], params[COL_A], params[COL_B], params[COL_R1], params[COL_R2])
-        p = jwl_pressure(rho, e, a[0], a[1], a[2], a[3], a[4], params[COL_OMEGA])
-        c2 = jwl_sound_speed_sq(rho, e, a[0], a[1], a[2], a[3], a[4], params[COL_OMEGA])
-        # far-expanded products can give c^2 < 0 off the isentrope; the omega term is a floor
-        c2 = max(c2, params[COL_OMEGA] * (params[COL_OMEGA] + 1.0) * max(e, 0.0))
-        return lam * p, math.sqrt(c2)
-    g = params[COL_GAMMA]
-    return ideal_gas_pressure(rho, e, g), math.sqrt(max(ideal_gas_sound_speed_sq(rho, e, g), 0.0))
+def presets() -> dict[str, dict]:
+    """Every module's presets by name (each preset's values include its `eos`)."""
+    out: dict[str, dict] = {}
+    for module in EOS_MODULES:
+        for name, values in module.PRESETS.items():
+            if name in out:
+                raise ValueError(f"preset {name!r} is declared by two EOS modules")
+            out[name] = values
+    return out
 
 
-@njit(cache=True)
-def update_eos(material_table, material, rho, e, lam, p, cs):
-    """Fill p and cs for every particle."""
-    for i in range(rho.shape[0]):
-        p[i], cs[i] = eos_pressure_sound(material_table[material[i]], rho[i], e[i], lam[i])
+def explosive_names() -> tuple[str, ...]:
+    return tuple(m.NAME for m in EOS_MODULES if m.EXPLOSIVE)
+
+
+@dataclass(frozen=True)
+class Material:
+    """A material of a case, ready for the solver: its name, EOS module, the resolved values
+    of its table and the EOS's flat parameter row."""
+
+    name: str
+    eos: ModuleType
+    values: Mapping[str, Any]  # the material's table (a typed record or a dict)
+    params: np.ndarray
+
+    @classmethod
+    def from_case(cls, name: str, values: Mapping[str, Any]) -> Material:
+        module = eos_module(values["eos"])
+        return cls(name, module, values, module.params(values))
+
+    @property
+    def explosive(self) -> bool:
+        return bool(self.eos.EXPLOSIVE)
+
+    def cj_state(self) -> CJState:
+        """The products' CJ state (explosives only)."""
+        return self.eos.cj_state(self.values)
+
+    def detonation_speed(self) -> float:
+        """The programmed burn's speed (explosives only), m/s."""
+        return self.eos.detonation_speed(self.values)
+
+    def update(self, idx, rho, e, lam, p, cs) -> None:
+        """p and cs of this material's particles idx."""
+        self.eos.update(self.params, idx, rho, e, lam, p, cs)

@@ -1,11 +1,112 @@
-"""Jones-Wilkins-Lee equation of state of detonation products (seed eq. 7, DESIGN §4.1).
+"""Jones-Wilkins-Lee equation of state of detonation products, with a programmed burn (seed
+eq. 7, DESIGN §4.1): its case keys, explosive presets, Numba pressure and sound speed, and the
+CJ state of its products.
 
-p = A(1 - w/(R1 V)) exp(-R1 V) + B(1 - w/(R2 V)) exp(-R2 V) + w rho e,  V = rho0/rho.
+p = A (1 - w/(R1 V)) exp(-R1 V) + B (1 - w/(R2 V)) exp(-R2 V) + w rho e,  V = rho0/rho.
+
+SI throughout: density kg/m^3, pressure Pa, specific internal energy J/kg, speeds m/s.
 """
 
-import math
+from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
 from numba import njit
+from numpy.typing import ArrayLike
+
+from fvsph_cli.case.keys import FLOAT, Key, Variant
+from fvsph_cli.eos.base import CJState, Fail, parameter_row
+
+NAME = "jwl"
+EXPLOSIVE = True
+_POSITIVE, _NONNEGATIVE = "(0, inf)", "[0, inf)"
+VARIANT = Variant(
+    NAME,
+    "Jones-Wilkins-Lee products EOS with a programmed burn.",
+    keys=(
+        Key("rho0", FLOAT, unit="kg/m^3", bounds=_POSITIVE, doc="unreacted density"),
+        Key("A", FLOAT, unit="Pa", bounds=_NONNEGATIVE, doc="JWL coefficient A"),
+        Key("B", FLOAT, unit="Pa", bounds=_NONNEGATIVE, doc="JWL coefficient B"),
+        Key("R1", FLOAT, bounds=_POSITIVE, doc="JWL exponent R1"),
+        Key("R2", FLOAT, bounds=_POSITIVE, doc="JWL exponent R2"),
+        Key("omega", FLOAT, bounds="[0, 2)", doc="JWL Grueneisen coefficient"),
+        Key("e0", FLOAT, unit="J/kg", bounds=_NONNEGATIVE, doc="specific detonation energy"),
+        Key("D", FLOAT, unit="m/s", bounds=_POSITIVE, doc="detonation velocity (programmed burn)"),
+    ),
+)
+PARAMETERS = ("rho0", "A", "B", "R1", "R2", "omega", "e0", "D")  # the order of params()
+BODY_DEFAULTS = {"p": "0 (not settable)", "u": "material e0"}
+BODY_NOTE = (
+    "Explosive (jwl) bodies: p must be omitted (or 0); pressure follows from the EOS and the burn."
+)
+
+# --------------------------------------------------------------------------- presets
+
+MBAR = 1e11  # Pa
+SOURCE = "Dobratz & Crawford, LLNL Explosives Handbook, UCRL-52997 (1985), Table 8-7"
+# Source of every row: B. M. Dobratz and P. C. Crawford, *LLNL Explosives Handbook: Properties
+# of Chemical Explosives and Explosive Simulants*, UCRL-52997 Change 2 (1985), Table 8-7 (JWL
+# parameters; rho0 g/cm^3, D cm/us, P_CJ, A, B and E0 in Mbar, E0 per unit initial volume).
+# Stored in SI: e0 = E0 / rho0 is the specific detonation energy (J/kg). `checked` says whether
+# the row was compared with the handbook's page by a second reader ("page") or only by
+# consistency: its JWL CJ state, from the CJ solver below, reproduces the row's P_CJ and D
+# (tests/eos/test_presets.py: P_CJ to 0.5 %, D to 0.5 %; every row does, P_CJ to 0.11 %,
+# except HMX, whose P_CJ the handbook marks as estimated: -4.9 %).
+# name: (rho0 g/cm^3, D cm/us, P_CJ Mbar, A Mbar, B Mbar, R1, R2, omega, E0 Mbar, checked)
+_TABLE = {
+    "TNT": (1.630, 0.693, 0.210, 3.712, 0.03231, 4.15, 0.95, 0.30, 0.070, "page"),
+    "Comp B": (1.717, 0.798, 0.295, 5.242, 0.07678, 4.20, 1.10, 0.34, 0.085, "consistency"),
+    "PETN": (1.770, 0.830, 0.335, 6.170, 0.16926, 4.40, 1.20, 0.25, 0.101, "page"),
+    "LX-14": (1.835, 0.8826, 0.370, 8.261, 0.1724, 4.55, 1.32, 0.38, 0.102, "consistency"),
+    "PBX-9501": (1.840, 0.880, 0.370, 8.524, 0.1802, 4.60, 1.30, 0.38, 0.102, "consistency"),
+    "C-4": (1.601, 0.8193, 0.280, 6.0977, 0.1295, 4.50, 1.40, 0.25, 0.090, "page"),
+    "Octol": (1.821, 0.848, 0.342, 7.486, 0.1338, 4.50, 1.20, 0.38, 0.096, "consistency"),
+    "Tetryl": (1.730, 0.791, 0.285, 5.868, 0.10671, 4.40, 1.20, 0.28, 0.082, "consistency"),
+    "NM": (1.128, 0.628, 0.125, 2.092, 0.05689, 4.40, 1.20, 0.30, 0.051, "consistency"),
+    "HMX": (1.891, 0.911, 0.420, 7.783, 0.07071, 4.20, 1.00, 0.30, 0.105, "page"),
+}
+NOTES = {
+    "Comp B": "Composition B, grade A (RDX/TNT 60/40)",
+    "LX-14": "HMX/Estane 95.5/4.5",
+    "PBX-9501": "HMX/Estane/BDNPA-F 95/2.5/2.5",
+    "C-4": "RDX/polyisobutylene plasticiser 91/9",
+    "Octol": "HMX/TNT 78/22",
+    "NM": "nitromethane, liquid",
+    "HMX": "near crystal density; P_CJ estimated in the handbook",
+}
+
+
+def _si(x: float) -> float:
+    """A unit conversion without its binary noise (6929.999999999999 -> 6930.0)."""
+    return float(f"{x:.12g}")
+
+
+def _preset(name: str) -> dict:
+    rho0, D, _, A, B, R1, R2, omega, E0, _ = _TABLE[name]
+    rho = _si(rho0 * 1000.0)
+    return {
+        "eos": NAME,
+        "rho0": rho,
+        "A": _si(A * MBAR),
+        "B": _si(B * MBAR),
+        "R1": R1,
+        "R2": R2,
+        "omega": omega,
+        "e0": _si(E0 * MBAR / rho),
+        "D": _si(D * 1e4),
+    }
+
+
+#: the case keys each preset fills (SI)
+PRESETS: dict[str, dict] = {name: _preset(name) for name in _TABLE}
+#: the published CJ pressure of each preset (Pa), for the tests and docs
+PUBLISHED_P_CJ: dict[str, float] = {name: _si(row[2] * MBAR) for name, row in _TABLE.items()}
+CHECKED: dict[str, str] = {name: row[-1] for name, row in _TABLE.items()}
+
+# --------------------------------------------------------------------------- Numba kernels
 
 
 @njit(cache=True)
@@ -32,3 +133,211 @@ def jwl_sound_speed_sq(rho, e, rho0, A, B, R1, R2, omega):
     )
     p = jwl_pressure(rho, e, rho0, A, B, R1, R2, omega)
     return dp_dV * dV_drho + omega * e + p * omega / rho
+
+
+@njit(cache=True)
+def pressure_sound(params, rho, e, lam):
+    """(p, c) of one particle: p = lam p_JWL (programmed burn, DESIGN §4.1).
+
+    The sound speed is that of the products at (rho, e) whatever lam is: unlit explosive would
+    otherwise have c = 0 and no time-step limit (a floor the prototype needed).
+    """
+    rho0, A, B, R1, R2, omega = params[0], params[1], params[2], params[3], params[4], params[5]
+    p = jwl_pressure(rho, e, rho0, A, B, R1, R2, omega)
+    c2 = jwl_sound_speed_sq(rho, e, rho0, A, B, R1, R2, omega)
+    # far-expanded products can give c^2 < 0 off the isentrope; the omega term is a floor
+    c2 = max(c2, omega * (omega + 1.0) * max(e, 0.0))
+    return lam * p, math.sqrt(c2)
+
+
+@njit(cache=True)
+def update(params, idx, rho, e, lam, p, cs):
+    """p and cs of the particles idx."""
+    for k in range(idx.shape[0]):
+        i = idx[k]
+        p[i], cs[i] = pressure_sound(params, rho[i], e[i], lam[i])
+
+
+def params(mat: dict[str, Any]) -> np.ndarray:
+    """The flat parameter row of a resolved material (order: PARAMETERS)."""
+    return parameter_row(mat, PARAMETERS)
+
+
+# --------------------------------------------------------------------------- case rules
+
+
+def initial_state(body: dict, mat: dict, fail: Fail) -> None:
+    """An explosive body starts unreacted at rest: p = 0, rho = rho0, u = e0 unless given."""
+    if body.get("p", 0.0) != 0.0:
+        problem = "not allowed on an explosive (jwl) body: pressure follows from the EOS and burn"
+        fail(("p",), problem, body["p"], "omit p (or 0.0)")
+    body["p"] = 0.0
+    body.setdefault("rho", mat["rho0"])
+    body.setdefault("u", mat["e0"])
+
+
+def stiffened_form(mat: dict) -> None:
+    return None
+
+
+def detonation_speed(mat: dict) -> float:
+    """The programmed burn's front speed, m/s."""
+    return float(mat["D"])
+
+
+def products(mat: dict) -> JWL:
+    """The products EOS as a numpy object (exact solutions, CJ state)."""
+    return JWL.from_case(mat)
+
+
+def cj_state(mat: dict) -> CJState:
+    """The CJ state of the products (not the case's programmed-burn D)."""
+    return cj_jwl(products(mat))
+
+
+# --------------------------------------------------------------------------- numpy products EOS
+
+
+@dataclass(frozen=True)
+class JWL:
+    """JWL products EOS constants (SI).
+
+    rho0 [kg/m^3] unreacted density, A, B [Pa], R1, R2, omega [-], e0 [J/kg] specific
+    detonation energy, D [m/s] detonation velocity used by the programmed burn.
+    """
+
+    rho0: float
+    A: float
+    B: float
+    R1: float
+    R2: float
+    omega: float
+    e0: float
+    D: float
+
+    @classmethod
+    def from_case(cls, mat: dict[str, Any]) -> JWL:
+        """Build from a case material table (keys as the fields; other keys ignored)."""
+        return cls(**{k: float(mat[k]) for k in PARAMETERS})
+
+    def cold_terms(self, V: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The two exponential JWL terms p_ref(V) [Pa] and their derivative dp_ref/dV [Pa]."""
+        w = self.omega
+        x1 = np.exp(-self.R1 * V)
+        x2 = np.exp(-self.R2 * V)
+        p_ref = self.A * (1.0 - w / (self.R1 * V)) * x1 + self.B * (1.0 - w / (self.R2 * V)) * x2
+        # d/dV [(1 - w/(R V)) e^{-R V}] = (w/(R V^2) + w/V - R) e^{-R V}
+        dp_dV = self.A * (w / (self.R1 * V**2) + w / V - self.R1) * x1
+        dp_dV = dp_dV + self.B * (w / (self.R2 * V**2) + w / V - self.R2) * x2
+        return p_ref, dp_dV
+
+    def pressure(self, rho: ArrayLike, e: ArrayLike) -> np.ndarray:
+        """JWL pressure [Pa] at density rho [kg/m^3] and specific internal energy e [J/kg]."""
+        rho = np.asarray(rho, dtype=float)
+        e = np.asarray(e, dtype=float)
+        p_ref, _ = self.cold_terms(self.rho0 / rho)
+        return p_ref + self.omega * rho * e
+
+    def sound_speed(self, rho: ArrayLike, e: ArrayLike) -> np.ndarray:
+        """JWL sound speed [m/s]: c^2 = (dp/drho)_e + (p/rho^2) (dp/de)_rho."""
+        rho = np.asarray(rho, dtype=float)
+        e = np.asarray(e, dtype=float)
+        V = self.rho0 / rho
+        p_ref, dp_dV = self.cold_terms(V)
+        p = p_ref + self.omega * rho * e
+        dp_drho = -dp_dV * V / rho + self.omega * e  # dV/drho = -V/rho
+        c2 = dp_drho + p / rho**2 * (self.omega * rho)
+        return np.sqrt(np.maximum(c2, 0.0))
+
+    def hugoniot_pressure(self, V: ArrayLike) -> np.ndarray:
+        """Products Hugoniot pressure [Pa] at relative volume V, centred at (rho0, e0, p = 0).
+
+        From e - e0 = p (v0 - v)/2 with v0 - v = (1 - V)/rho0, substituted in the (linear in e)
+        JWL: p [1 - w (1 - V)/(2 V)] = p_ref(V) + w rho0 e0 / V.
+        """
+        V = np.asarray(V, dtype=float)
+        p_ref, _ = self.cold_terms(V)
+        w = self.omega
+        return (p_ref + w * self.rho0 * self.e0 / V) / (1.0 - w * (1.0 - V) / (2.0 * V))
+
+
+#: TNT, seed table 1 (DESIGN 4.1).
+TNT = JWL(1630.0, 371.2e9, 3.231e9, 4.15, 0.95, 0.3, 4.29e6, 6930.0)
+
+
+# --------------------------------------------------------------------------- CJ state
+
+
+def _rayleigh_speed(jwl: JWL, V: float) -> float:
+    """Speed D [m/s] of the Rayleigh line from (V = 1, p = 0) through the Hugoniot at V.
+
+    Rayleigh line: rho0^2 D^2 = p / (v0 - v)  =>  D^2 = p / (rho0 (1 - V)).
+    """
+    return float(np.sqrt(jwl.hugoniot_pressure(V) / (jwl.rho0 * (1.0 - V))))
+
+
+def _state_on_hugoniot(jwl: JWL, V: float) -> CJState:
+    """Detonation state at V on the Hugoniot, on the Rayleigh line through it."""
+    D = _rayleigh_speed(jwl, V)
+    p = float(jwl.hugoniot_pressure(V))
+    rho = jwl.rho0 / V
+    e = jwl.e0 + 0.5 * p * (1.0 - V) / jwl.rho0  # Hugoniot energy
+    u = D * (1.0 - V)  # mass conservation: rho0 D = rho (D - u)
+    c = float(jwl.sound_speed(rho, e))
+    return CJState(D=D, p=p, rho=rho, u=u, c=c)
+
+
+GOLDEN = 0.5 * (3.0 - 5.0**0.5)  # golden-section fraction
+
+
+def golden_minimum(f, lo: float, hi: float, xatol: float) -> float:
+    """Minimiser of a unimodal f on [lo, hi] to within xatol (golden-section search; no scipy
+    here: importing scipy.optimize would double the start-up of a short run)."""
+    a, b = lo, hi
+    x1, x2 = a + GOLDEN * (b - a), b - GOLDEN * (b - a)
+    f1, f2 = f(x1), f(x2)
+    while b - a > xatol:
+        if f1 <= f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = a + GOLDEN * (b - a)
+            f1 = f(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = b - GOLDEN * (b - a)
+            f2 = f(x2)
+    return 0.5 * (a + b)
+
+
+def bisect_root(f, lo: float, hi: float) -> float:
+    """Root of f in [lo, hi], f(lo) f(hi) < 0, by bisection down to adjacent floats."""
+    f_lo = f(lo)
+    while True:
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            return mid
+        f_mid = f(mid)
+        if f_mid == 0.0:
+            return mid
+        if (f_mid < 0.0) == (f_lo < 0.0):
+            lo, f_lo = mid, f_mid
+        else:
+            hi = mid
+
+
+def cj_jwl(jwl: JWL) -> CJState:
+    """CJ point of the JWL products: Rayleigh line from (V = 1, p = 0) tangent to the Hugoniot.
+
+    The tangency is the minimum of the Rayleigh speed D(V) along the Hugoniot (located by a
+    golden-section search on V in (0.5, 0.99)), polished by bisection on the equivalent sonic
+    condition u + c = D. Returns that minimal D, not the case's programmed-burn D.
+    """
+    V_min = golden_minimum(lambda V: _rayleigh_speed(jwl, V), 0.5, 0.99, 1e-10)
+
+    def sonic(V: float) -> float:
+        s = _state_on_hugoniot(jwl, V)
+        return (s.u + s.c - s.D) / s.D
+
+    lo, hi = max(0.5, V_min - 0.01), min(0.99, V_min + 0.01)
+    if sonic(lo) * sonic(hi) < 0.0:
+        V_min = bisect_root(sonic, lo, hi)
+    return _state_on_hugoniot(jwl, V_min)

@@ -4,22 +4,24 @@ A body's particles are the points of a lattice (``body["lattice"]``, see `lattic
 ``body["spacing"]`` that lie inside its shape and outside every `subtract` shape, and, for
 each axis named in the case's ``domain.symmetry``, on the side x_axis >= 0 (the part of the
 body a mirror model keeps). The 1D segment is filled exactly instead: round(length / spacing)
-cell-centred points. Every particle gets the same share of the body's net geometric volume
-(`net_volume`), so the masses sum to rho times that volume.
+cell-centred points. The particles share the body's net geometric volume (`net_volume`) as the
+geometry says (Cartesian: equally), so the masses sum to rho times that volume.
 """
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from fvsph_cli.geometry import lattice
+from fvsph_cli.geometry.domain import Geometry
 from fvsph_cli.geometry.net import AXES, net_volume
 from fvsph_cli.geometry.shapes import SHAPES, bounds, contains, measure, segment_lattice, volume
 
 __all__ = [
     "SHAPES",
     "Filled",
+    "Geometry",
     "bounds",
     "contains",
     "fill_body",
@@ -34,10 +36,18 @@ __all__ = [
 class Filled:
     points: np.ndarray  # (N, 3) m, zero beyond the dimension
     spacing: float  # m, the lattice spacing used
-    particle_volume: float  # m^dim, net geometric volume / N: masses sum to rho * volume
+    volumes: np.ndarray  # (N,) m^dim, the volume each particle stands for (sum: net volume)
+
+    @property
+    def particle_volume(self) -> float:
+        """The volume per particle (their mean where they differ)."""
+        if not self.volumes.size:
+            return 0.0
+        first = float(self.volumes[0])
+        return first if np.all(self.volumes == first) else float(self.volumes.mean())
 
 
-def _keep(body: dict, pts: np.ndarray, axes: list[int]) -> np.ndarray:
+def _keep(body: Mapping, pts: np.ndarray, axes: list[int]) -> np.ndarray:
     keep = contains(body["shape"], pts)
     for hole in body.get("subtract", []):
         keep &= ~contains(hole, pts)
@@ -46,8 +56,12 @@ def _keep(body: dict, pts: np.ndarray, axes: list[int]) -> np.ndarray:
     return pts[keep]
 
 
-def fill_body(body: dict, dim: int, symmetry: Sequence[str] = ()) -> Filled:
-    """The particles of one resolved body; `symmetry` is the case's ``domain.symmetry``."""
+def fill_body(body: Mapping, geometry: Geometry | int, symmetry: Sequence[str] = ()) -> Filled:
+    """The particles of one resolved body (a mapping or a typed body record) in a `Geometry`
+    (or a dimension with the case's ``domain.symmetry``)."""
+    if not isinstance(geometry, Geometry):
+        geometry = Geometry(int(geometry), tuple(symmetry))
+    dim, symmetry = geometry.dimension, geometry.symmetry
     shape = body["shape"]
     spacing = float(body["spacing"])
     axes = [AXES[s] for s in symmetry]
@@ -61,6 +75,5 @@ def fill_body(body: dict, dim: int, symmetry: Sequence[str] = ()) -> Filled:
         kind = body.get("lattice", "cubic")
         chunks = [_keep(body, c, axes) for c in lattice.points(kind, lo, hi, spacing)]
         pts = np.concatenate(chunks) if chunks else np.zeros((0, 3))
-    n = pts.shape[0]
-    particle_volume = net_volume(body, dim, symmetry) / n if n else 0.0
-    return Filled(pts, spacing, particle_volume)
+    volumes = geometry.particle_volumes(pts, net_volume(body, dim, symmetry))
+    return Filled(pts, spacing, volumes)

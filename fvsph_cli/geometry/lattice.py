@@ -21,7 +21,6 @@ from collections.abc import Iterator
 
 import numpy as np
 
-LATTICES = ("cubic", "hcp")
 CHUNK = 1 << 20  # points generated at a time
 
 

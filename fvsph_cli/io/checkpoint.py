@@ -1,7 +1,8 @@
 """Restart checkpoints: OUTDIR/checkpoint.h5 holds everything needed to continue bit for bit.
 
-Stored: every array of the state (the evolved x, v, rho, u, h; the rates the next leapfrog
-step starts from; burn state; p, cs and mu_max, which set the next time step), time, step, the
+Stored: every field of the field table (`fvsph_cli.fields`: the evolved x, v, rho, u, h; the
+rates the next leapfrog step starts from; burn state; p, cs and mu_max, which set the next
+time step), time, step, the
 next dt, the run's bookkeeping (snapshots written, their maxima, the ParaView index entries,
 statistics), the resolved case text and the code version. Written to a temporary file and
 moved into place with os.replace; the previous checkpoint is kept as checkpoint.prev.h5.
@@ -15,13 +16,10 @@ import h5py
 import numpy as np
 
 from fvsph_cli import __version__
+from fvsph_cli.fields import checkpoint_fields
 
 CHECKPOINT = "checkpoint.h5"
 PREVIOUS = "checkpoint.prev.h5"
-STATE_ARRAYS = (
-    "x", "v", "rho", "u", "h", "m", "lam", "t_light", "ramp_time", "material", "ids", "body",
-    "spacing", "rho0", "rho_cj", "h_initial", "p", "cs", "f", "acc", "drho", "du", "dh", "mu_max",
-)  # fmt: skip
 
 
 class CheckpointError(Exception):
@@ -35,8 +33,8 @@ def write_checkpoint(outdir: Path, state, book: dict) -> Path:
     tmp = outdir / (CHECKPOINT + ".tmp")
     with h5py.File(tmp, "w") as f:
         g = f.create_group("state")
-        for name in STATE_ARRAYS:
-            g.create_dataset(name, data=getattr(state, name))
+        for field in checkpoint_fields(state.fields):
+            g.create_dataset(field.name, data=getattr(state, field.name))
         f.attrs["t"] = state.t
         f.attrs["step"] = state.step
         f.attrs["dimension"] = state.dim
@@ -56,7 +54,7 @@ def read_checkpoint(outdir: Path) -> tuple[dict[str, np.ndarray], dict]:
         raise CheckpointError(f"{path}: no checkpoint to resume from")
     try:
         with h5py.File(path, "r") as f:
-            arrays = {name: f["state"][name][...] for name in STATE_ARRAYS}
+            arrays = {name: f["state"][name][...] for name in f["state"]}
             attrs = {k: f.attrs[k] for k in f.attrs}
     except (OSError, KeyError) as exc:
         raise CheckpointError(f"{path}: unreadable checkpoint ({exc})") from exc
@@ -69,7 +67,10 @@ def read_checkpoint(outdir: Path) -> tuple[dict[str, np.ndarray], dict]:
 
 def restore_state(state, arrays: dict, attrs: dict) -> None:
     """Overwrite a freshly built state with the checkpoint's arrays, time and step."""
-    for name in STATE_ARRAYS:
-        setattr(state, name, arrays[name].copy())
+    missing = [f.name for f in checkpoint_fields(state.fields) if f.name not in arrays]
+    if missing:
+        raise CheckpointError(f"the checkpoint lacks the fields {missing} (another version?)")
+    for field in checkpoint_fields(state.fields):
+        setattr(state, field.name, arrays[field.name].copy())
     state.t = float(attrs["t"])
     state.step = int(attrs["step"])

@@ -7,9 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fvsph_cli.io.snapshot import snapshot_fields
-
-VECTORS = ("velocity",)
+from fvsph_cli.io.snapshot import attribute_types, snapshot_fields
 
 
 def _atomic_write(path: Path, text: str) -> None:
@@ -29,8 +27,11 @@ def _data_item(rel_h5: str, name: str, arr: np.ndarray) -> str:
     )
 
 
-def xdmf_grid(rel_h5: str, time: float, fields: dict[str, np.ndarray]) -> str:
-    """One time step: Polyvertex topology, N x 3 geometry, every field as an attribute."""
+def xdmf_grid(
+    rel_h5: str, time: float, fields: dict[str, np.ndarray], kinds: dict[str, str]
+) -> str:
+    """One time step: Polyvertex topology, N x 3 geometry, every field as an attribute of its
+    kind (Scalar, Vector, Tensor)."""
     n = fields["position"].shape[0]
     lines = [
         f'<Grid Name="particles" GridType="Uniform"><Time Value="{time!r}"/>',
@@ -41,7 +42,7 @@ def xdmf_grid(rel_h5: str, time: float, fields: dict[str, np.ndarray]) -> str:
     for name, arr in fields.items():
         if name == "position":
             continue
-        kind = "Vector" if name in VECTORS else "Scalar"
+        kind = kinds[name]
         lines.append(
             f'<Attribute Name="{name}" AttributeType="{kind}" Center="Node">'
             f"{_data_item(rel_h5, name, arr)}</Attribute>"
@@ -65,7 +66,8 @@ class ParaViewIndex:
         fields = snapshot_fields(state)
         if "xdmf" in self.formats:
             rel = snap_path.relative_to(self.root).as_posix()
-            self.xdmf_grids.append(xdmf_grid(rel, state.t, fields))
+            kinds = attribute_types(state.fields)
+            self.xdmf_grids.append(xdmf_grid(rel, state.t, fields, kinds))
             _atomic_write(self.root / "particles.xdmf", self._xdmf())
         if "vtu" in self.formats:
             vtu = self.root / "vtu" / (snap_path.stem + ".vtu")

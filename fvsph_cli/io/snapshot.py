@@ -1,40 +1,31 @@
-"""Snapshot HDF5 files (DESIGN §3.3): group /particles with the contract's field names."""
+"""Snapshot HDF5 files (DESIGN §3.3): group /particles with the contract's field names, the
+fields of the field table that have a snapshot name."""
 
 from pathlib import Path
 
 import h5py
 import numpy as np
 
+from fvsph_cli.fields import FIELDS, Field
+from fvsph_cli.fields import snapshot_fields as fields_of
 from fvsph_cli.solver.state import State
-
-FIELDS = (
-    "position",
-    "velocity",
-    "density",
-    "pressure",
-    "internal_energy",
-    "smoothing_length",
-    "mass",
-    "burn_fraction",
-    "lighting_time",
-    "id",
-)
 
 
 def snapshot_fields(state: State) -> dict[str, np.ndarray]:
-    """The contract's fields of the real particles (ghosts are never part of the state)."""
+    """The snapshot fields of the real particles (ghosts are never part of the state), by
+    their snapshot names, in field-table order (`fvsph_cli.fields`); tensors as (N, 9)."""
     return {
-        "position": state.x,
-        "velocity": state.v,
-        "density": state.rho,
-        "pressure": state.p,
-        "internal_energy": state.u,
-        "smoothing_length": state.h,
-        "mass": state.m,
-        "burn_fraction": state.lam,
-        "lighting_time": state.t_light,
-        "id": state.ids,
+        f.snapshot: getattr(state, f.name).reshape(state.n, 9)
+        if f.rank == 2
+        else getattr(state, f.name)
+        for f in fields_of(state.fields)
     }
+
+
+def attribute_types(fields: tuple[Field, ...] = FIELDS) -> dict[str, str]:
+    """ParaView attribute type of each snapshot field: Scalar, Vector or Tensor."""
+    kinds = ("Scalar", "Vector", "Tensor")
+    return {f.snapshot: kinds[f.rank] for f in fields_of(fields)}
 
 
 def write_snapshot(path: Path, state: State) -> None:

@@ -3,14 +3,22 @@ the method's rates, all in buffers reused from step to step.
 
 The state keeps its particle order (ids, output and checkpoints are unaffected). Each
 evaluation copies the particles into Morton order, which keeps neighbours close in memory,
-computes there, and scatters the rates back. Results depend on the state alone: the neighbour
-lists come out sorted by extended index whatever the thread count.
+computes there, and scatters the rates back. The copies are the fields the field table marks
+for ghosts (`fvsph_cli.fields`), one block per rank; mirror ghosts follow the reals in them.
+Results depend on the state alone: the neighbour lists come out sorted by extended index
+whatever the thread count.
 """
+
+from __future__ import annotations
 
 import numpy as np
 from numba import njit, prange
 
-from fvsph_cli.burn import update_burn
+from fvsph_cli.burn import MODELS as BURN_MODELS
+from fvsph_cli.case.params import case_params
+from fvsph_cli.fields import FIELDS, Field, ghost_fields
+from fvsph_cli.geometry.domain import Geometry
+from fvsph_cli.methods import method_for
 from fvsph_cli.neighbors import (
     RADIX_BUCKETS,
     build_tree,
@@ -21,41 +29,29 @@ from fvsph_cli.neighbors import (
     radix_argsort,
     tree_leaves,
 )
-from fvsph_cli.solver.density import prune_pairs, summation_density
 from fvsph_cli.solver.ghosts import fill_ghosts
-from fvsph_cli.solver.rates import GRADH, METHOD_CODES, STANDARD, compute_rates
 from fvsph_cli.solver.state import State
 from fvsph_cli.solver.workspace import Workspace
 
-AXES = {"x": 0, "y": 1, "z": 2}
-GHOSTED_SCALARS = ("rho", "u", "h", "m", "p", "cs")  # copied to the ghosts from their sources
+# work arrays of the rates, in Morton order over reals and ghosts
 WORK_ARRAYS = ("d0", "divv", "f", "g_own", "hdot", "d_iter", "d_new", "drho", "du", "mu_max")
+CORE_RATES = ("acc", "drho", "du", "dh")  # scattered by scatter_rates (dh from drho, eq. 14)
 FIRST_CAP = 32  # initial room per particle in the neighbour scratch; grows to the largest list
-SEARCH_MARGIN = 1.1  # gradh searches within 2 * 1.1 h: room for h to grow in its iteration
-SEARCH_ROUNDS = 6  # gradh: searches per evaluation before the iteration counts as failed
-
-
-def method_code(solver: dict) -> int:
-    """Integer code of the case's method (fvsph has a consistent and the seed's literal form)."""
-    if solver["method"] == "fvsph" and solver["fvsph"]["form"] == "literal":
-        return METHOD_CODES["fvsph_literal"]
-    return METHOD_CODES[solver["method"]]
 
 
 @njit(cache=True, parallel=True)
-def gather_sorted(perm, n, x, v, rho, u, h, m, p, cs, xs, vs, scalars):
-    """Copy the state into Morton order: row i of the sorted arrays is particle perm[i]."""
-    for i in prange(n):
-        src = perm[i]
-        for a in range(3):
-            xs[i, a] = x[src, a]
-            vs[i, a] = v[src, a]
-        scalars[0, i] = rho[src]
-        scalars[1, i] = u[src]
-        scalars[2, i] = h[src]
-        scalars[3, i] = m[src]
-        scalars[4, i] = p[src]
-        scalars[5, i] = cs[src]
+def gather_rows(perm, n, sources, block):
+    """block[k, i, :] = sources[k][perm[i], :]: fields of one rank into Morton order (each
+    source an (N, components) view). One parallel loop per field: with the fields inside the
+    particle loop instead, Numba compiles 3 to 4 times longer (measured: 1.9 s against 5.7 to
+    8.5 s for the two specialisations) for a copy about as fast."""
+    for k in range(len(sources)):
+        s = sources[k]
+        dst = block[k]
+        for i in prange(n):
+            src = perm[i]
+            for c in range(s.shape[1]):
+                dst[i, c] = s[src, c]
 
 
 @njit(cache=True, parallel=True)
@@ -71,6 +67,14 @@ def scatter_rates(perm, n, dim, rho_s, h_s, acc_s, drho_s, du_s, mu_s, f_s, acc,
         dh[dst] = -h_s[i] * drho_s[i] / (dim * rho_s[i])
         mu_max[dst] = mu_s[i]
         f[dst] = f_s[i]
+
+
+@njit(cache=True, parallel=True)
+def scatter_rows(perm, n, src, dst):
+    """dst[perm[i], :] = src[i, :]: one Morton-ordered (N, components) array back."""
+    for i in prange(n):
+        for c in range(src.shape[1]):
+            dst[perm[i], c] = src[i, c]
 
 
 @njit(cache=True, parallel=True)
@@ -93,35 +97,28 @@ def _scale(n, src, factor, dst):
         dst[i] = factor * src[i]
 
 
-@njit(cache=True)
-def _fill(n, arr, value):
-    for i in range(n):
-        arr[i] = value
+def _rows(state: State, f: Field) -> np.ndarray:
+    """A state field as an (N, components) view."""
+    return getattr(state, f.name).reshape(state.n, f.components)
 
 
 class Evaluator:
     """Evaluates the rates of a state: burn, EOS, neighbours with ghosts, method rates."""
 
-    def __init__(self, case: dict):
-        solver = case["solver"]
-        self.method = method_code(solver)
-        self.summation = self.method == GRADH  # rho and h summed, not integrated
-        self.axes = np.array([AXES[a] for a in case["domain"]["symmetry"]], dtype=np.int64)
-        self.params = {
-            "alpha": solver["viscosity"]["alpha"],
-            "beta": solver["viscosity"]["beta"],
-            "g1": solver["heat"]["g1"],
-            "g2": solver["heat"]["g2"],
-            "tolerance": solver["fvsph"]["tolerance"],
-            "max_iterations": solver["fvsph"]["max_iterations"],
-            "iteration": "solver.fvsph",
-        }
-        if self.summation:
-            self.params["tolerance"] = solver["gradh"]["tolerance"]
-            self.params["max_iterations"] = solver["gradh"]["max_iterations"]
-            self.params["iteration"] = "solver.gradh"
-        self.eta = None  # gradh: h_i = eta_i (m_i / rho_i)^(1/d), from the initial state
-        self.volumetric_burn = bool(case["burn"]["volumetric"])
+    def __init__(self, case: dict, fields: tuple[Field, ...] = FIELDS):
+        params = case_params(case)
+        self.method = method_for(params.solver)
+        self.geometry = Geometry.from_domain(params.domain)
+        self.dim = self.geometry.kernel_dimension  # the kernels' and the rates' dimension
+        self.axes = self.geometry.mirror_axes
+        self.burn = BURN_MODELS[params.burn.model]
+        self.volumetric_burn = bool(params.burn.volumetric)
+        # the ghosted fields by rank: one Morton-ordered block each (reals, then ghosts)
+        self.blocks = {r: ghost_fields(fields, r) for r in (0, 1, 2)}
+        self.blocks = {r: fs for r, fs in self.blocks.items() if fs}
+        # rates beyond the core ones (e.g. a stress rate): a zeroed Morton-ordered buffer each,
+        # which the method may fill, scattered back after the rates (unset: zero)
+        self.extra_rates = tuple(f for f in fields if f.kind == "rate" and f.name not in CORE_RATES)
         self.ws = Workspace()
         self.cap = FIRST_CAP
 
@@ -167,6 +164,26 @@ class Evaluator:
         compact_pairs(n, scratch, counts, ghost_id, start, idx)
         return (start, idx), ghost_src[:n_ghost], ghost_refl[:n_ghost]
 
+    def _block(self, rank: int, room: int) -> np.ndarray:
+        fs = self.blocks[rank]
+        width = fs[0].components
+        return self.ws.get(f"block{rank}", len(fs) * room * width).reshape(len(fs), room, width)
+
+    def _gather_blocks(self, state: State, perm: np.ndarray, room: int, ranks=None) -> dict:
+        """The ghosted fields of the state in Morton order: rank -> block (fields, room, comps)."""
+        blocks = {}
+        for rank, fs in self.blocks.items():
+            if ranks is not None and rank not in ranks:
+                continue
+            block = self._block(rank, room)
+            gather_rows(perm, state.n, tuple(_rows(state, f) for f in fs), block)
+            blocks[rank] = block
+        return blocks
+
+    def _fill_ghosts(self, n: int, ghost_src, ghost_refl, blocks: dict) -> None:
+        for rank, block in blocks.items():
+            fill_ghosts(n, ghost_src.shape[0], ghost_src, ghost_refl, self.axes, block, rank)
+
     def extended(self, state: State, search: float = 1.0) -> tuple[dict, tuple, np.ndarray]:
         """The particles in Morton order followed by the ghosts their lists need:
         (arrays, (start, idx) neighbour lists, perm with row i = state particle perm[i]).
@@ -174,96 +191,66 @@ class Evaluator:
         n, ws = state.n, self.ws
         room = n << self.axes.shape[0]  # every image of every particle, at most
         perm = self._sort(state)
-        xs = ws.get("x", room, width=3)
-        vs = ws.get("v", room, width=3)
-        scalars = ws.get("scalars", len(GHOSTED_SCALARS) * room).reshape(-1, room)
-        gather_sorted(perm, n, state.x, state.v, state.rho, state.u, state.h, state.m, state.p,
-                      state.cs, xs, vs, scalars)  # fmt: skip
-        h_search = scalars[2]
+        blocks = self._gather_blocks(state, perm, room)
+        arrays = self._views(blocks, room)
+        h_search = arrays["h"]
         if search != 1.0:
             h_search = ws.get("h_search", n)
-            _scale(n, scalars[2], search, h_search)
-        nbr, ghost_src, ghost_refl = self._pairs(xs, h_search, n)
+            _scale(n, arrays["h"], search, h_search)
+        nbr, ghost_src, ghost_refl = self._pairs(arrays["x"], h_search, n)
         n_ghost = ghost_src.shape[0]
-        fill_ghosts(n, n_ghost, ghost_src, ghost_refl, self.axes, xs, vs, scalars)
+        self._fill_ghosts(n, ghost_src, ghost_refl, blocks)
         n_all = n + n_ghost
-        arrays = {
-            "x": xs[:n_all],
-            "v": vs[:n_all],
-            "ghost_src": ghost_src,
-            "ghost_refl": ghost_refl,
-            "scalars": scalars,
-            "h_search": h_search,
-        }
-        for k, name in enumerate(GHOSTED_SCALARS):
-            arrays[name] = scalars[k, :n_all]
+        arrays = {name: arr[:n_all] for name, arr in arrays.items()}
+        arrays.update(ghost_src=ghost_src, ghost_refl=ghost_refl, h_search=h_search)
         for name in WORK_ARRAYS:
             arrays[name] = ws.get(name, room)[:n_all]
         arrays["acc"] = ws.get("acc", n, width=3)
-        if self.method == STANDARD:
-            _fill(n_all, arrays["f"], 1.0)
+        for f in self.extra_rates:
+            rows = ws.get(f"rate_{f.name}", n * f.components).reshape(n, f.components)
+            rows[:] = 0.0
+            arrays[f.name] = rows.reshape(f.shape(n))
         return arrays, nbr, perm
 
-    def _summed(self, state: State) -> tuple[dict, tuple, np.ndarray, dict]:
-        """gradh: rho and h of every particle summed from the positions (solver.density),
-        written into the state and the Morton-ordered arrays; burn and EOS follow."""
-        n, dim, ws = state.n, state.dim, self.ws
-        if self.eta is None:
-            self.eta = state.h_initial * (state.rho0 / state.m) ** (1.0 / dim)
-        eta_s = ws.get("eta", n)
-        rho_new, h_new = ws.get("rho_sum", n), ws.get("h_sum", n)
-        its, changes = ws.get("newton_its", n), ws.get("newton_change", n)
-        p = self.params
-        for _ in range(SEARCH_ROUNDS):
-            arrays, nbr, perm = self.extended(state, SEARCH_MARGIN)
-            gather_scalar(perm, n, self.eta, eta_s)
-            worst_it, change, worst, outside = summation_density(
-                dim, n, arrays["x"], arrays["m"], arrays["h"], eta_s, arrays["h_search"],
-                nbr[0], nbr[1], p["tolerance"], p["max_iterations"], rho_new, h_new, its, changes,
-            )  # fmt: skip
-            scatter_scalar(perm, n, h_new, state.h)
-            if outside == 0:
-                break
-        else:  # h kept outgrowing its search: count it as an iteration that did not converge
-            worst_it, change = p["max_iterations"], np.inf
-        scatter_scalar(perm, n, rho_new, state.rho)
-        self._burn_and_eos(state)
-        scalars = arrays["scalars"]
-        for k, src in enumerate((state.rho, state.u, state.h, state.m, state.p, state.cs)):
-            gather_scalar(perm, n, src, scalars[k])
-        ghost_src, ghost_refl = arrays["ghost_src"], arrays["ghost_refl"]
-        fill_ghosts(n, ghost_src.shape[0], ghost_src, ghost_refl, self.axes, arrays["x"],
-                    arrays["v"], scalars)  # fmt: skip
-        n_pairs = prune_pairs(dim, n, arrays["x"], arrays["h"], nbr[0], nbr[1])
-        nbr = (nbr[0], nbr[1][:n_pairs])
-        return arrays, nbr, perm, {"iterations": worst_it, "change": change, "worst": worst}
+    def _views(self, blocks: dict, room: int) -> dict:
+        """Each ghosted field's rows of its block: (room,) scalars, (room, 3) vectors, ..."""
+        views = {}
+        for rank, block in blocks.items():
+            for k, f in enumerate(self.blocks[rank]):
+                views[f.name] = block[k].reshape((room,) + (3,) * rank)
+        return views
 
-    def _burn_and_eos(self, state: State) -> None:
-        update_burn(
-            state.t,
-            state.t_light,
-            state.ramp_time,
-            state.lam,
-            state.rho,
-            state.rho0,
-            state.rho_cj,
-            self.volumetric_burn,
-        )
+    def refresh_scalars(self, state: State, arrays: dict, perm: np.ndarray) -> None:
+        """Gather the ghosted scalars again (after a method changed them in the state) and
+        refill the ghosts' copies; positions and velocities stay as they are."""
+        n_all = arrays["x"].shape[0]
+        room = state.n << self.axes.shape[0]
+        blocks = self._gather_blocks(state, perm, room, ranks=(0,))
+        self._fill_ghosts(state.n, arrays["ghost_src"], arrays["ghost_refl"], blocks)
+        for name, view in self._views(blocks, room).items():
+            arrays[name] = view[:n_all]
+
+    def gather(self, perm: np.ndarray, src: np.ndarray, dst: np.ndarray) -> None:
+        gather_scalar(perm, perm.shape[0], src, dst)
+
+    def scatter(self, perm: np.ndarray, src: np.ndarray, dst: np.ndarray) -> None:
+        scatter_scalar(perm, perm.shape[0], src, dst)
+
+    def burn_and_eos(self, state: State) -> None:
+        self.burn(state, self.volumetric_burn)
         state.update_eos()
 
     def __call__(self, state: State) -> dict:
         n = state.n
-        if self.summation:
-            arrays, nbr, perm, summed = self._summed(state)
-        else:
-            self._burn_and_eos(state)
-            arrays, nbr, perm = self.extended(state)
-        info = compute_rates(self.method, state.dim, n, arrays, nbr, self.params)
-        if self.summation:
-            info = summed
-        scatter_rates(perm, n, state.dim, arrays["rho"], arrays["h"], arrays["acc"], arrays["drho"],
+        arrays, nbr, perm, prepared = self.method.prepare(self, state)
+        info = self.method.rates(self.dim, n, arrays, nbr)
+        if prepared is not None:
+            info = prepared
+        scatter_rates(perm, n, self.dim, arrays["rho"], arrays["h"], arrays["acc"], arrays["drho"],
                       arrays["du"], arrays["mu_max"], arrays["f"], state.acc, state.drho, state.du,
                       state.dh, state.mu_max, state.f)  # fmt: skip
+        for f in self.extra_rates:
+            scatter_rows(perm, n, arrays[f.name].reshape(n, f.components), _rows(state, f))
         info["mean_neighbours"] = nbr[1].shape[0] / max(n, 1)
         info["worst"] = int(perm[info["worst"]])  # back to state order
         return info

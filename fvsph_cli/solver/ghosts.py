@@ -1,9 +1,11 @@
 """Mirror ghost particles for symmetry planes through the origin (DESIGN §4.2).
 
-A ghost is the image of a real particle under a reflection t (bit b of t flips axis axes[b]):
-position and normal velocity reflected, scalars copied. With several planes the images of
-images fill the corners. Only images within 2 max(h_i, h_s) of some real particle i are made
-(`neighbors.gather_pairs` finds them); ghosts are rebuilt every step and never written out.
+A ghost is the image of a real particle under a reflection t (bit b of t flips axis axes[b]).
+Its fields are its source's, transformed as the field table says (`fvsph_cli.fields`):
+scalars copied, a vector's components along the flipped axes negated, a tensor's T_ab
+multiplied by s_a s_b. With several planes the images of images fill the corners. Only images
+within 2 max(h_i, h_s) of some real particle i are made (`neighbors.gather_pairs` finds them);
+ghosts are rebuilt every step and never written out.
 """
 
 from numba import njit, prange
@@ -25,18 +27,24 @@ def reflection_signs(t, axes):
 
 
 @njit(cache=True, parallel=True)
-def fill_ghosts(n_real, n_ghost, ghost_src, ghost_refl, axes, x, v, scalars):
-    """Write ghost rows n_real ... n_real + n_ghost - 1 of x, v and of every row of `scalars`
-    (a 2D array, one quantity per row) from their source particles."""
+def fill_ghosts(n_real, n_ghost, ghost_src, ghost_refl, axes, block, rank):
+    """Write ghost rows n_real ... n_real + n_ghost - 1 of every field of `block`
+    (fields, rows, components) of one rank from their source particles: rank 0 copies,
+    rank 1 (3 components) negates the flipped axes, rank 2 (9 components, row-major 3 x 3)
+    multiplies component (a, b) by s_a s_b."""
     for g in prange(n_ghost):
         s = ghost_src[g]
         t = n_real + g
         s0, s1, s2 = reflection_signs(ghost_refl[g], axes)
-        x[t, 0] = s0 * x[s, 0]
-        x[t, 1] = s1 * x[s, 1]
-        x[t, 2] = s2 * x[s, 2]
-        v[t, 0] = s0 * v[s, 0]
-        v[t, 1] = s1 * v[s, 1]
-        v[t, 2] = s2 * v[s, 2]
-        for k in range(scalars.shape[0]):
-            scalars[k, t] = scalars[k, s]
+        signs = (s0, s1, s2)
+        for k in range(block.shape[0]):
+            if rank == 0:
+                block[k, t, 0] = block[k, s, 0]
+            elif rank == 1:
+                block[k, t, 0] = s0 * block[k, s, 0]
+                block[k, t, 1] = s1 * block[k, s, 1]
+                block[k, t, 2] = s2 * block[k, s, 2]
+            else:
+                for a in range(3):
+                    for b in range(3):
+                        block[k, t, 3 * a + b] = signs[a] * signs[b] * block[k, s, 3 * a + b]

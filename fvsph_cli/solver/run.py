@@ -6,13 +6,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fvsph_cli.solver.evaluate import Evaluator, method_code
+from fvsph_cli.case.params import case_params
+from fvsph_cli.solver.evaluate import Evaluator
+from fvsph_cli.solver.failures import Failure
 from fvsph_cli.solver.integrate import first_bad, leapfrog_step
 from fvsph_cli.solver.state import State
 from fvsph_cli.solver.timestep import time_step
 
 log = logging.getLogger("fvsph")
-__all__ = ["Evaluator", "Run", "Failure", "Stats", "method_code", "next_dt", "output_times"]
+__all__ = ["Evaluator", "Run", "Failure", "Stats", "next_dt", "output_times"]
 
 
 @dataclass
@@ -26,42 +28,40 @@ class Stats:
     dt_max: float = 0.0
 
 
-def next_dt(state: State, case: dict) -> tuple[float, int]:
-    solver = case["solver"]
+def next_dt(state: State, case) -> tuple[float, int]:
+    """(dt, the limiting particle) of a state; `case` is the resolved case or its typed
+    parameters."""
+    solver = _params(case).solver
     return time_step(
         state.h,
         state.cs,
         state.v,
         state.acc,
         state.mu_max,
-        solver["viscosity"]["alpha"],
-        solver["viscosity"]["beta"],
-        solver["cfl"],
+        solver.viscosity.alpha,
+        solver.viscosity.beta,
+        solver.cfl,
     )
 
 
-def output_times(case: dict) -> list[float]:
+def _params(case):
+    return case_params(case) if isinstance(case, dict) else case
+
+
+def output_times(case) -> list[float]:
     """Snapshot times after t = 0, always ending with t_end."""
-    t_end = case["solver"]["t_end"]
-    out = case["output"]
-    if out.get("times"):
-        times = [float(t) for t in out["times"] if t > 0.0]
+    params = _params(case)
+    t_end = params.solver.t_end
+    out = params.output
+    if out.times:
+        times = [float(t) for t in out.times if t > 0.0]
     else:
-        every = out["every"]
+        every = out.every
         k_max = int(np.floor(t_end / every * (1 + 1e-12)))
         times = [k * every for k in range(1, k_max + 1)]
     if not times or abs(times[-1] - t_end) > 1e-9 * t_end:
         times.append(t_end)
     return times
-
-
-class Failure(Exception):
-    """The run cannot go on: reason and the offending particle ids."""
-
-    def __init__(self, reason: str, ids=()):
-        super().__init__(reason)
-        self.reason = reason
-        self.ids = [int(i) for i in list(ids)[:20]]
 
 
 H_COLLAPSE = 1e-3  # h below this fraction of its initial value: the run has collapsed
@@ -85,22 +85,23 @@ class Run:
         on_progress=None,
         resume: dict | None = None,
     ):
-        self.case = case
+        self.params = params = case_params(case)
         self.state = state
         self.stats = Stats()
         self.evaluate = Evaluator(case)
         self.on_output = on_output
         self.on_checkpoint = on_checkpoint or (lambda state, dt: None)
         self.on_progress = on_progress or (lambda state, dt, frac: None)
-        cap = case["solver"]["max_steps"]
+        cap = params.solver.max_steps
         self.max_steps = min(max_steps, cap) if max_steps else cap
+        self.failure_code: str | None = None
         self.status = "running"
         self.reason = ""
         self.bad_ids: list[int] = []
         self.stop_requested = False
         self.resume = resume
         self.dt_first = None
-        self.next_checkpoint = case["output"]["checkpoint_every"]
+        self.next_checkpoint = params.output.checkpoint_every
         if resume is not None:
             self.stats = Stats(**resume["stats"])
             self.dt_first = resume["dt_first"]
@@ -130,42 +131,47 @@ class Run:
         state = self.state
         bad = first_bad(state, H_COLLAPSE)
         if bad is not None:
-            raise Failure(bad[0], bad[1])
-        params = self.evaluate.params
-        if info["iterations"] >= params["max_iterations"] and info["change"] > params["tolerance"]:
+            raise bad
+        method = self.evaluate.method
+        if not method.iteration:
+            return
+        if info["iterations"] >= method.max_iterations and info["change"] > method.tolerance:
             self.stats.non_converged_steps += 1
             raise Failure(
+                "not_converged",
                 f"rho/h iteration did not converge: relative change {info['change']:.3g} "
-                f"after {info['iterations']} iterations ({params['iteration']}.tolerance "
-                f"{params['tolerance']:g})",
+                f"after {info['iterations']} iterations ({method.iteration}.tolerance "
+                f"{method.tolerance:g})",
                 [state.ids[info["worst"]]],
             )
 
     def check_dt(self, dt_next: float) -> None:
         state = self.state
-        floor = self.case["solver"]["dt_min"] or DT_FLOOR * self.dt_first
+        floor = self.params.solver.dt_min or DT_FLOOR * self.dt_first
         if dt_next < floor:
-            _, arg = next_dt(state, self.case)
+            _, arg = next_dt(state, self.params)
             raise Failure(
-                f"time step {dt_next:.3g} s fell below the floor {floor:.3g} s", [state.ids[arg]]
+                "dt_floor",
+                f"time step {dt_next:.3g} s fell below the floor {floor:.3g} s",
+                [state.ids[arg]],
             )
 
     def start(self) -> tuple[float, list[float]]:
         """Rates, dt and remaining output times at the start (fresh or resumed)."""
         state = self.state
-        times = [t for t in output_times(self.case) if t > state.t * (1 + 1e-12)]
+        times = [t for t in output_times(self.params) if t > state.t * (1 + 1e-12)]
         if self.resume is not None:
             return self.resume["dt_next"], times
         self.evaluate(state)
         self.on_output(state)
-        dt, _ = next_dt(state, self.case)
+        dt, _ = next_dt(state, self.params)
         self.dt_first = dt
         return dt, times
 
     def checkpoint_due(self, wall_since: float) -> bool:
-        ck_wall = self.case["output"]["checkpoint_wall"]
+        ck_wall = self.params.output.checkpoint_wall
         if self.state.t >= self.next_checkpoint * (1 - 1e-12):
-            every = self.case["output"]["checkpoint_every"]
+            every = self.params.output.checkpoint_every
             while self.next_checkpoint <= self.state.t * (1 + 1e-12):
                 self.next_checkpoint += every
             return True
@@ -173,7 +179,7 @@ class Run:
 
     def run(self) -> str:
         state = self.state
-        t_end = self.case["solver"]["t_end"]
+        t_end = self.params.solver.t_end
         dt, times = self.start()
         last_ck = time.perf_counter()
         checkpointed_step = -1
@@ -195,7 +201,7 @@ class Run:
                     times.pop(0)
                     state.update_eos()
                     self.on_output(state)
-                dt, _ = next_dt(state, self.case)
+                dt, _ = next_dt(state, self.params)
                 self.check_dt(dt)
                 if self.checkpoint_due(time.perf_counter() - last_ck):
                     self.on_checkpoint(state, dt)
@@ -206,6 +212,7 @@ class Run:
                 self.status, self.reason = "done", "reached t_end"
         except Failure as fail:
             self.status = "failed"
+            self.failure_code = fail.code
             self.reason = f"{fail.reason} at t = {state.t:.6g} s, step {state.step}"
             self.bad_ids = fail.ids
             state.update_eos()

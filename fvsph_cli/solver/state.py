@@ -1,53 +1,67 @@
-"""The particle state: a struct of flat arrays, built from a resolved case."""
+"""The particle state: one flat array per field of the field table (`fvsph_cli.fields`), the
+geometry and the materials, built from a resolved case."""
 
-from dataclasses import dataclass, field
+from __future__ import annotations
 
 import numpy as np
 
 from fvsph_cli.burn import DET_PLANE, DET_POINT, lighting_times
-from fvsph_cli.eos import COL_D, EOS_JWL, material_row, update_eos
+from fvsph_cli.case.params import case_params
+from fvsph_cli.eos import Material
+from fvsph_cli.fields import FIELDS, Field
 from fvsph_cli.geometry import fill_body
+from fvsph_cli.geometry.domain import Geometry
 from fvsph_cli.sources import apply_deposits
 
 
-@dataclass
 class State:
-    dim: int
-    x: np.ndarray  # (N, 3) m, zero-padded beyond dim
-    v: np.ndarray  # (N, 3) m/s
-    rho: np.ndarray  # kg/m^3
-    u: np.ndarray  # J/kg, specific internal energy
-    h: np.ndarray  # m
-    m: np.ndarray  # kg
-    lam: np.ndarray  # burn fraction
-    t_light: np.ndarray  # s, +inf for inert material
-    ramp_time: np.ndarray  # s, burn-fraction ramp duration
-    material: np.ndarray  # int64 row of the material table
-    ids: np.ndarray  # int64, stable particle ids
-    body: np.ndarray  # int64, index of the [[bodies]] entry each particle came from
-    spacing: np.ndarray  # m, initial lattice spacing of each particle
-    material_table: np.ndarray  # (n_materials, N_COLS)
-    material_names: list[str]
-    rho0: np.ndarray = field(default=None)  # kg/m^3, initial density
-    rho_cj: np.ndarray = field(default=None)  # kg/m^3, JWL CJ density of the material (0 inert)
-    h_initial: np.ndarray = field(default=None)  # m, for detecting a collapsing h
-    p: np.ndarray = field(default=None)
-    cs: np.ndarray = field(default=None)
-    f: np.ndarray = field(default=None)  # fvsph correction factor (1 for standard)
-    acc: np.ndarray = field(default=None)
-    drho: np.ndarray = field(default=None)
-    du: np.ndarray = field(default=None)
-    dh: np.ndarray = field(default=None)
-    mu_max: np.ndarray = field(default=None)
-    t: float = 0.0
-    step: int = 0
+    """The particles: an attribute per field of `fields` (``state.x``, ``state.rho``, ...,
+    arrays of ``field.shape(n)``), and the geometry, materials, time and step.
+
+    The particle order never changes (ids, snapshots and checkpoints keep it); the solver
+    computes in Morton-ordered copies.
+    """
+
+    def __init__(
+        self,
+        geometry: Geometry,
+        n: int,
+        materials: list[Material],
+        fields: tuple[Field, ...] = FIELDS,
+    ) -> None:
+        self.geometry = geometry
+        self.materials = materials
+        self.fields = fields
+        for f in fields:
+            setattr(self, f.name, f.allocate(n))
+        self.t = 0.0
+        self.step = 0
+        self._groups: tuple[np.ndarray, list[np.ndarray]] | None = None
+
+    @property
+    def dim(self) -> int:
+        return self.geometry.dimension
 
     @property
     def n(self) -> int:
         return self.rho.shape[0]
 
+    @property
+    def material_names(self) -> list[str]:
+        return [mat.name for mat in self.materials]
+
+    @property
+    def groups(self) -> list[np.ndarray]:
+        """The particle indices of each material (recomputed when `material` is replaced)."""
+        if self._groups is None or self._groups[0] is not self.material:
+            idx = [np.flatnonzero(self.material == k) for k in range(len(self.materials))]
+            self._groups = (self.material, idx)
+        return self._groups[1]
+
     def update_eos(self) -> None:
-        update_eos(self.material_table, self.material, self.rho, self.u, self.lam, self.p, self.cs)
+        """p and cs of every particle, by its material's EOS."""
+        for mat, idx in zip(self.materials, self.groups, strict=True):
+            mat.update(idx, self.rho, self.u, self.lam, self.p, self.cs)
 
     def total_mass(self) -> float:
         return float(self.m.sum())
@@ -62,81 +76,60 @@ class State:
         return (self.m[:, None] * self.v).sum(axis=0)
 
 
-def _detonator_arrays(case: dict) -> tuple[np.ndarray, ...]:
-    dets = case.get("detonators", [])
-    kind = np.array([DET_POINT if d["kind"] == "point" else DET_PLANE for d in dets], np.int64)
-    pos = np.zeros((len(dets), 3))
-    normal = np.zeros((len(dets), 3))
-    time = np.zeros(len(dets))
-    for k, d in enumerate(dets):
-        pos[k, : len(d["position"])] = d["position"]
-        if d["kind"] == "plane":
-            normal[k, : len(d["normal"])] = d["normal"]
-        time[k] = d["time"]
+def _detonator_arrays(detonators) -> tuple[np.ndarray, ...]:
+    kind = np.array([DET_POINT if d.kind == "point" else DET_PLANE for d in detonators], np.int64)
+    pos = np.zeros((len(detonators), 3))
+    normal = np.zeros((len(detonators), 3))
+    time = np.zeros(len(detonators))
+    for k, d in enumerate(detonators):
+        pos[k, : len(d.position)] = d.position
+        if d.kind == "plane":
+            normal[k, : len(d.normal)] = d.normal
+        time[k] = d.time
     return kind, pos, normal, time
 
 
-def _cj_density(mat: dict) -> float:
-    if mat["eos"] != "jwl":
-        return 0.0
-    from fvsph_cli.analysis.cj import JWL, cj_jwl
-
-    return cj_jwl(JWL.from_case(mat)).rho
-
-
-def build_state(case: dict) -> State:
+def build_state(case: dict, fields: tuple[Field, ...] = FIELDS) -> State:
     """Fill every body with particles, set their initial state and lighting times."""
-    dim = case["domain"]["dimension"]
-    names = list(case["materials"])
-    table = np.array([material_row(case["materials"][nm]) for nm in names])
-    parts = {k: [] for k in ("x", "v", "rho", "u", "m", "mat", "spacing", "body")}
-    for k_body, body in enumerate(case["bodies"]):
-        filled = fill_body(body, dim, case["domain"]["symmetry"])
-        pts, spacing = filled.points, filled.spacing
-        n = pts.shape[0]
+    params = case_params(case)
+    geometry = Geometry.from_domain(params.domain)
+    names = list(params.materials)
+    materials = [Material.from_case(nm, params.materials[nm]) for nm in names]
+    parts = {k: [] for k in ("x", "v", "rho", "u", "m", "material", "spacing", "body")}
+    for k_body, body in enumerate(params.bodies):
+        filled = fill_body(body, geometry)
+        n = filled.points.shape[0]
         vel = np.zeros((n, 3))
-        vel[:, :dim] = body["v"]
-        parts["x"].append(pts)
+        vel[:, : geometry.dimension] = body.v
+        parts["x"].append(filled.points)
         parts["v"].append(vel)
-        parts["rho"].append(np.full(n, body["rho"]))
-        parts["u"].append(np.full(n, body["u"]))
-        parts["m"].append(np.full(n, body["rho"] * filled.particle_volume))
-        parts["mat"].append(np.full(n, names.index(body["material"]), np.int64))
-        parts["spacing"].append(np.full(n, spacing))
+        parts["rho"].append(np.full(n, body.rho))
+        parts["u"].append(np.full(n, body.u))
+        parts["m"].append(body.rho * filled.volumes)
+        parts["material"].append(np.full(n, names.index(body.material), np.int64))
+        parts["spacing"].append(np.full(n, filled.spacing))
         parts["body"].append(np.full(n, k_body, np.int64))
-    x = np.concatenate(parts["x"])
-    n = x.shape[0]
-    material = np.concatenate(parts["mat"])
-    spacing = np.concatenate(parts["spacing"])
-    explosive = (table[material, 0] == EOS_JWL).astype(np.int64)
-    det_speed = np.where(explosive == 1, table[material, COL_D], 1.0)
-    t_light = np.empty(n)
-    lighting_times(x, explosive, det_speed, *_detonator_arrays(case), t_light)
-    state = State(
-        dim=dim,
-        x=x,
-        v=np.concatenate(parts["v"]),
-        rho=np.concatenate(parts["rho"]),
-        u=np.concatenate(parts["u"]),
-        h=case["solver"]["h_factor"] * spacing,
-        m=np.concatenate(parts["m"]),
-        lam=np.where(explosive == 1, 0.0, 1.0),
-        t_light=t_light,
-        ramp_time=case["burn"]["ramp"] * spacing / det_speed,
-        material=material,
-        ids=np.arange(n, dtype=np.int64),
-        body=np.concatenate(parts["body"]),
-        spacing=spacing,
-        material_table=table,
-        material_names=names,
-    )
-    for name in ("p", "cs", "drho", "du", "dh", "mu_max"):
-        setattr(state, name, np.zeros(n))
-    state.f = np.ones(n)
-    state.rho0 = state.rho.copy()
-    state.h_initial = state.h.copy()
-    cj_rho = [_cj_density(case["materials"][nm]) for nm in names]
-    state.rho_cj = np.array(cj_rho)[material]
-    state.acc = np.zeros((n, 3))
-    apply_deposits(state, case)
+    joined = {k: np.concatenate(v) for k, v in parts.items()}
+    state = State(geometry, joined["x"].shape[0], materials, fields)
+    for name, values in joined.items():
+        getattr(state, name)[...] = values
+    _initial_burn(state, params)
+    state.h[:] = params.solver.h_factor * state.spacing
+    state.ids[:] = np.arange(state.n)
+    state.rho0[:] = state.rho
+    state.h_initial[:] = state.h
+    apply_deposits(state, params)
     return state
+
+
+def _initial_burn(state: State, params) -> None:
+    """Lighting times, ramp times, CJ densities and burn fractions (1 for inert material)."""
+    explosive = np.array([mat.explosive for mat in state.materials])[state.material]
+    speed = np.array([mat.detonation_speed() if mat.explosive else 1.0 for mat in state.materials])
+    rho_cj = np.array([mat.cj_state().rho if mat.explosive else 0.0 for mat in state.materials])
+    det_speed = speed[state.material]
+    lighting_times(state.x, explosive.astype(np.int64), det_speed,
+                   *_detonator_arrays(params.detonators), state.t_light)  # fmt: skip
+    state.ramp_time[:] = params.burn.ramp * state.spacing / det_speed
+    state.lam[:] = np.where(explosive, 0.0, 1.0)
+    state.rho_cj[:] = rho_cj[state.material]

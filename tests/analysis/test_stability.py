@@ -46,8 +46,11 @@ def test_every_threshold_and_failure_kind_is_detected():
     both = classify({**base, "l1_pressure": 0.2, "pressure_oscillation": 3.0})[1]
     assert "l1_pressure" in both and "pressure_oscillation" in both  # every threshold passed
     assert classify({**base, "l1_pressure": float("nan")}) == ("failed", "non-finite l1_pressure")
-    failed = {"status": "failed", "reason": "non-positive rho at t = 1e-06 s, step 4"}
+    failed = {"status": "failed", "failure_code": "non_positive_density",
+              "reason": "non-positive rho at t = 1e-06 s, step 4"}  # fmt: skip
     assert classify(failed)[1].startswith("negative density")
+    # the code decides, not the words of the reason
+    assert classify({**failed, "failure_code": "dt_floor"})[1].startswith("stalled time step")
     unmeasured = classify({**base, "metrics_error": "ValueError: empty"})
     assert unmeasured[0] == "failed"  # a run nothing could be measured on is not stable
     assert classify({"status": "error", "reason": "ValueError: x"}) == (

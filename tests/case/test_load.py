@@ -113,7 +113,7 @@ def test_sample_resolves_with_defaults():
     assert (body["rho"], body["p"], body["u"], body["v"]) == (1630.0, 0.0, 4.29e6, [0.0])
     assert case["detonators"] == [{"kind": "point", "position": [0.0], "time": 0.0}]
     solver = case["solver"]
-    assert solver["kernel"] == "cubic_spline"
+    assert "kernel" not in solver  # removed: it was never read
     assert solver["max_steps"] == 10_000_000
     assert solver["fvsph"] == {"form": "consistent", "tolerance": 1e-8, "max_iterations": 100}
     assert case["output"] == {
@@ -618,3 +618,19 @@ def test_load_case_reads_a_file_with_overrides(tmp_path):
     with pytest.raises(CaseError) as err:
         load_case(str(path), ["solver.cfl=9"])
     assert str(err.value).startswith(f"{path} (with --set solver.cfl=9): solver.cfl:")
+
+
+def test_a_removed_key_says_what_to_do():
+    with pytest.raises(CaseError) as err:
+        loads_case(SAMPLE, ['solver.kernel="cubic_spline"'])
+    assert err.value.path == "solver.kernel"
+    assert "removed" in err.value.problem and "never read" in err.value.problem
+
+
+def test_a_written_case_of_an_earlier_version_loads_without_its_removed_keys():
+    # OUTDIR/case.toml of fvsph 0.1 held solver.kernel; resuming such a run still works
+    old = dump_case(loads_case(SAMPLE)).replace("[solver]\n", '[solver]\nkernel = "cubic_spline"\n')
+    assert 'kernel = "cubic_spline"' in old
+    with pytest.raises(CaseError):
+        loads_case(old)
+    assert loads_case(old, written=True) == loads_case(SAMPLE)

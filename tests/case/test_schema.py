@@ -6,7 +6,9 @@ from pathlib import Path
 import pytest
 
 from fvsph_cli.case import schema
+from fvsph_cli.case.reference import reference_markdown
 from fvsph_cli.case.schema import Array, Bounds, Derived, Key, Map, Table
+from fvsph_cli.methods import METHODS
 
 REFERENCE = Path(__file__).resolve().parents[2] / "docs" / "case-reference.md"
 
@@ -23,13 +25,13 @@ ALL_KEYS = list(_keys(schema.ROOT))
 
 
 def test_reference_is_up_to_date():
-    assert REFERENCE.read_text(encoding="utf-8") == schema.reference_markdown(), (
+    assert REFERENCE.read_text(encoding="utf-8") == reference_markdown(), (
         "regenerate with: python -m fvsph_cli.case.schema > docs/case-reference.md"
     )
 
 
 def test_reference_mentions_every_key():
-    text = schema.reference_markdown()
+    text = reference_markdown()
     for key in ALL_KEYS:
         assert f"`{key.name}`" in text
     for heading in (
@@ -106,7 +108,7 @@ def test_node_at():
     assert schema.node_at(["bodies", "0"]) is schema.BODY
     assert schema.node_at(["bodies", "0", "spacing"]).unit == "m"
     assert schema.node_at(["materials", "TNT", "D"]).unit == "m/s"
-    assert schema.node_at(["solver", "fvsph"]) is schema.FVSPH
+    assert schema.node_at(["solver", "fvsph"]) is METHODS["fvsph"].parameters
     assert schema.node_at(["detonators", "0", "normal"]).name == "normal"
     assert schema.node_at(["nope"]) is None
     assert schema.node_at(["solver", "cfl", "x"]) is None

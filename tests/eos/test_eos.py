@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from fvsph_cli.analysis.cj import TNT, cj_jwl, jwl_pressure, jwl_sound_speed
-from fvsph_cli.eos import EOS_IDEAL_GAS, eos_pressure_sound, material_row
+from fvsph_cli.eos import Material, eos_module, ideal_gas, jwl
 from fvsph_cli.eos.jwl import jwl_pressure as jwl_pressure_nb
 from fvsph_cli.eos.jwl import jwl_sound_speed_sq
 
@@ -43,10 +43,10 @@ def test_jwl_sound_speed_is_the_isentropic_derivative(rho, e):
 
 
 def test_burn_fraction_scales_pressure_not_sound_speed():
-    row = material_row(TNT_CASE)
-    p1, c1 = eos_pressure_sound(row, 2000.0, 4.5e6, 1.0)
-    p_half, c_half = eos_pressure_sound(row, 2000.0, 4.5e6, 0.5)
-    p0, c0 = eos_pressure_sound(row, 2000.0, 4.5e6, 0.0)
+    row = jwl.params(TNT_CASE)
+    p1, c1 = jwl.pressure_sound(row, 2000.0, 4.5e6, 1.0)
+    p_half, c_half = jwl.pressure_sound(row, 2000.0, 4.5e6, 0.5)
+    p0, c0 = jwl.pressure_sound(row, 2000.0, 4.5e6, 0.0)
     assert p_half == pytest.approx(0.5 * p1)
     assert p0 == 0.0
     assert c0 == c_half == c1 > 0.0
@@ -55,14 +55,27 @@ def test_burn_fraction_scales_pressure_not_sound_speed():
 def test_pressure_at_the_jwl_cj_point():
     cj = cj_jwl(TNT)
     e_cj = TNT.e0 + 0.5 * cj.p * (1 / TNT.rho0 - 1 / cj.rho)  # products Hugoniot
-    p, c = eos_pressure_sound(material_row(TNT_CASE), cj.rho, e_cj, 1.0)
+    p, c = jwl.pressure_sound(jwl.params(TNT_CASE), cj.rho, e_cj, 1.0)
     assert p == pytest.approx(20.99e9, rel=1e-3)
     assert c == pytest.approx(cj.D - cj.u, rel=1e-6)  # sonic: D = u + c
 
 
 def test_ideal_gas():
-    row = material_row({"eos": "ideal_gas", "gamma": 1.4, "rho0": 1.0})
-    assert row[0] == EOS_IDEAL_GAS
-    p, c = eos_pressure_sound(row, 0.125, 2.0, 0.0)
+    row = ideal_gas.params({"eos": "ideal_gas", "gamma": 1.4, "rho0": 1.0})
+    p, c = ideal_gas.pressure_sound(row, 0.125, 2.0, 0.0)
     assert p == pytest.approx(0.4 * 0.125 * 2.0)
     assert c == pytest.approx(np.sqrt(1.4 * p / 0.125))
+
+
+def test_material_updates_only_its_own_particles():
+    mat = Material.from_case("TNT", TNT_CASE)
+    rho, e, lam = np.full(4, 2000.0), np.full(4, 4.5e6), np.ones(4)
+    p, cs = np.full(4, -1.0), np.full(4, -1.0)
+    mat.update(np.array([1, 3]), rho, e, lam, p, cs)
+    assert p[0] == p[2] == -1.0 and p[1] == p[3] > 0.0 and cs[1] > 0.0
+    assert mat.explosive and mat.detonation_speed() == 6930.0
+
+
+def test_an_unknown_eos_is_an_error_not_a_default():
+    with pytest.raises(ValueError, match="unknown equation of state 'mie_grueneisen'"):
+        eos_module("mie_grueneisen")

@@ -1,5 +1,6 @@
 """Checkpoints and resume: an interrupted (SIGINT) or killed (SIGKILL) run, resumed, ends
-bit-identical to an uninterrupted one; a checkpoint from another case is refused."""
+bit-identical to an uninterrupted one (slow: 1008 particles, long enough to be stopped between
+checkpoints); a checkpoint from another case is refused."""
 
 import os
 import shutil
@@ -58,6 +59,17 @@ def reference(tmp_path_factory):
     return out
 
 
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """The paper's slab with a checkpoint every 2 us (so a previous one is kept)."""
+    out = tmp_path_factory.mktemp("small") / "run"
+    rc, log = finish(fvsph("run", CASES / "tnt_slab_1d.toml", "-o", out, "-q", "--set",
+                           "output.checkpoint_every=2e-6"))  # fmt: skip
+    assert rc == 0, log
+    return out
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], ids=["SIGINT", "SIGTERM", "SIGKILL"]
 )
@@ -85,14 +97,14 @@ def test_stopped_run_resumes_bit_identical(reference, tmp_path, sig):
     assert '"status": "done"' in (out / "summary.json").read_text()
 
 
-def test_resume_refuses_a_checkpoint_from_another_case(reference, tmp_path):
+def test_resume_refuses_a_checkpoint_from_another_case(small, tmp_path):
     other = tmp_path / "other"
     rc, log = finish(
         fvsph("run", CASES / "tnt_slab_1d.toml", "-o", other, "-q", "--set", "solver.t_end=2e-6")
     )
     assert rc == 0, log
     victim = tmp_path / "victim"
-    shutil.copytree(reference, victim)
+    shutil.copytree(small, victim)
     shutil.copy(other / "checkpoint.h5", victim / "checkpoint.h5")
     before = {p: p.stat().st_mtime_ns for p in victim.rglob("*")}
     rc, log = finish(fvsph("resume", victim))
@@ -108,12 +120,12 @@ def test_resume_without_a_checkpoint_is_bad_input(tmp_path):
     assert rc == 2 and "no checkpoint" in log
 
 
-def test_previous_checkpoint_is_kept(reference):
-    assert (reference / "checkpoint.h5").exists()
-    assert (reference / "checkpoint.prev.h5").exists()
+def test_previous_checkpoint_is_kept(small):
+    assert (small / "checkpoint.h5").exists()
+    assert (small / "checkpoint.prev.h5").exists()
     with (
-        h5py.File(reference / "checkpoint.h5") as a,
-        h5py.File(reference / "checkpoint.prev.h5") as b,
+        h5py.File(small / "checkpoint.h5") as a,
+        h5py.File(small / "checkpoint.prev.h5") as b,
     ):
         assert a.attrs["t"] > b.attrs["t"]
 

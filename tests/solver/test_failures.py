@@ -18,15 +18,15 @@ LITERAL_CAPPED = ['solver.fvsph.form="literal"', "solver.fvsph.max_iterations=2"
 
 
 @pytest.mark.parametrize(
-    "overrides, reason",
+    "overrides, reason, code",
     [
-        (INVISCID, "non-positive rho"),
-        (["solver.dt_min=1.0"], "fell below the floor"),
-        (LITERAL_CAPPED, "iteration did not converge"),
+        (INVISCID, "non-positive rho", "non_positive_density"),
+        (["solver.dt_min=1.0"], "fell below the floor", "dt_floor"),
+        (LITERAL_CAPPED, "iteration did not converge", "not_converged"),
     ],
     ids=["blow-up", "dt-floor", "fvsph-iteration"],
 )
-def test_failed_run_says_why(tmp_path, overrides, reason):
+def test_failed_run_says_why(tmp_path, overrides, reason, code):
     out = tmp_path / "out"
     args = ["run", str(CASES / "sod_1d.toml"), "-o", str(out), "-q"]
     for o in overrides:
@@ -35,7 +35,10 @@ def test_failed_run_says_why(tmp_path, overrides, reason):
     assert res.exit_code == 1, res.output
     summary = json.loads((out / "summary.json").read_text())
     assert summary["status"] == "failed"
+    assert summary["failure_code"] == code
     assert reason in summary["reason"]
+    info = CliRunner().invoke(main, ["info", str(out)])
+    assert f"failed [{code}]" in info.output
     assert "at t = " in summary["reason"] and "step" in summary["reason"]
     assert summary["bad_particle_ids"]
     _, snaps = load_run(out)
@@ -55,4 +58,4 @@ def test_collapsing_h_is_detected():
     state.h[7] = 1e-4 * state.h_initial[7]
     with pytest.raises(Failure, match="h collapsed") as exc:
         run.check_state(info)
-    assert exc.value.ids == [7]
+    assert exc.value.ids == [7] and exc.value.code == "h_collapsed"

@@ -2,13 +2,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from neighbor_reference import find_neighbors_brute
 
 from fvsph_cli.case import load_case
 from fvsph_cli.neighbors import (
     RADIX_BUCKETS,
     build_tree,
     compact_pairs,
-    find_neighbors_brute,
     gather_pairs,
     morton_keys,
     number_ghosts,

@@ -63,7 +63,7 @@ def test_literal_fvsph_energy_rate_is_not_the_partner_of_its_forces():
 
 def test_coupled_iteration_solves_seed_eqs_11_and_14():
     state, ev, info = disordered_gas("fvsph", "literal")
-    assert 2 <= info["iterations"] < ev.params["max_iterations"]
+    assert 2 <= info["iterations"] < ev.method.max_iterations
     x, h, m, rho = state.x[:, 0], state.h, state.m, state.rho
     hdot = -h * state.drho / rho  # eq. 14, d = 1
     n = state.n

@@ -1,4 +1,4 @@
-"""Summation density with h from rho (method = 'gradh'; Price 2012, J. Comput. Phys. 231, 759).
+"""grad-h SPH with summation density (method = 'gradh'; Price 2012, J. Comput. Phys. 231, 759).
 
 Each particle's density and smoothing length satisfy together
 
@@ -9,14 +9,41 @@ solved per particle by Newton-Raphson on F(h) = sum_j m_j W(r_ij, h) - m_i (eta_
 F'(h) = sum_j m_j dW/dh + d rho_h / h = (d rho_h / h) Omega (Price 2012 eq. 4.3 ff.). eta_i is
 fixed by the initial state: eta_i = h_initial_i (rho0_i / m_i)^(1/d), i.e. solver.h_factor on
 a lattice. The rates are then those of fvsph's consistent form, whose f_i = 1 / Omega_i (the
-seed's eq. 15 is Price's grad-h term); what differs is that rho is summed, not integrated.
+seed's eq. 15 is Price's grad-h term); what differs is that rho and h are summed, not
+integrated: the leapfrog's second kick leaves them as the evaluation summed them.
 """
 
 import math
 
 from numba import njit, prange
 
+from fvsph_cli.case.keys import FLOAT, INT, Key, Table
 from fvsph_cli.kernels import SUPPORT, kernel_dwdh, kernel_w
+from fvsph_cli.methods.base import Method
+from fvsph_cli.methods.fvsph import consistent_rates
+
+PARAMETERS = Table(
+    "gradh",
+    "Summation density with h from rho by Newton-Raphson (method = 'gradh'; Price 2012).",
+    keys=(
+        Key(
+            "tolerance",
+            FLOAT,
+            1e-6,
+            bounds="(0, 1e-2]",
+            doc="relative change of h at which a particle's Newton iteration stops",
+        ),
+        Key(
+            "max_iterations",
+            INT,
+            30,
+            bounds="[1, 1000]",
+            doc="Newton iteration cap per particle",
+        ),
+    ),
+)
+SEARCH_MARGIN = 1.1  # the search reaches 2 * 1.1 h: room for h to grow in its iteration
+SEARCH_ROUNDS = 6  # searches per evaluation before the iteration counts as failed
 
 MAX_STEP = 0.2  # a Newton step changes h by at most this fraction (keeps it in the search)
 
@@ -114,3 +141,45 @@ def prune_pairs(dim, n_real, x, h, start, idx):
         begin = end
     start[n_real] = w
     return w
+
+
+class GradH(Method):
+    name = "gradh"
+    parameters = PARAMETERS
+    summed = ("rho", "h")
+    iteration = "solver.gradh"
+
+    def __init__(self, solver) -> None:
+        super().__init__(solver)
+        self.eta = None  # h_i = eta_i (m_i / rho_i)^(1/d), fixed by the initial state
+
+    def prepare(self, evaluator, state):
+        """rho and h of every particle summed from the positions, written into the state;
+        then burn, EOS, the ghosts' scalars and the pairs pruned to the summed h."""
+        n, dim, ws = state.n, evaluator.dim, evaluator.ws
+        if self.eta is None:
+            self.eta = state.h_initial * (state.rho0 / state.m) ** (1.0 / dim)
+        eta_s = ws.get("eta", n)
+        rho_new, h_new = ws.get("rho_sum", n), ws.get("h_sum", n)
+        its, changes = ws.get("newton_its", n), ws.get("newton_change", n)
+        for _ in range(SEARCH_ROUNDS):
+            arrays, nbr, perm = evaluator.extended(state, SEARCH_MARGIN)
+            evaluator.gather(perm, self.eta, eta_s)
+            worst_it, change, worst, outside = summation_density(
+                dim, n, arrays["x"], arrays["m"], arrays["h"], eta_s, arrays["h_search"],
+                nbr[0], nbr[1], self.tolerance, self.max_iterations, rho_new, h_new, its, changes,
+            )  # fmt: skip
+            evaluator.scatter(perm, h_new, state.h)
+            if outside == 0:
+                break
+        else:  # h kept outgrowing its search: count it as an iteration that did not converge
+            worst_it, change = self.max_iterations, math.inf
+        evaluator.scatter(perm, rho_new, state.rho)
+        evaluator.burn_and_eos(state)
+        evaluator.refresh_scalars(state, arrays, perm)
+        n_pairs = prune_pairs(dim, n, arrays["x"], arrays["h"], nbr[0], nbr[1])
+        nbr = (nbr[0], nbr[1][:n_pairs])
+        return arrays, nbr, perm, {"iterations": worst_it, "change": change, "worst": worst}
+
+    def rates(self, dim: int, n: int, arrays: dict, nbr) -> dict:
+        return consistent_rates(dim, n, arrays, nbr, self.coefficients)

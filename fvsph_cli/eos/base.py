@@ -1,0 +1,52 @@
+"""What every equation-of-state module declares (the EOS protocol), and the CJ state type.
+
+An EOS module (`jwl.py`, `ideal_gas.py`) has the same parts:
+
+- ``NAME``: its ``eos = "..."`` value; ``VARIANT``: its case keys (a schema `Variant`);
+- ``EXPLOSIVE``: whether its bodies detonate (then they need a detonator and the module has
+  ``detonation_speed(mat)``, ``cj_state(mat)`` and ``products(mat)``, the numpy products EOS
+  the analysis builds exact solutions on);
+- ``PRESETS``: ``preset = "NAME"`` values (each with its source in the module), may be empty;
+- ``params(mat)``: the flat float64 parameter row the Numba kernels read;
+- ``update(params, idx, rho, e, lam, p, cs)``: Numba; pressure and sound speed of the
+  particles `idx` (the burn fraction `lam` scales an explosive's pressure);
+- ``initial_state(body, mat, fail)``: fills a body's rho, p, u from the material (case
+  validation); ``BODY_DEFAULTS`` and ``BODY_NOTE`` say how, for the case reference;
+- ``stiffened_form(mat)`` (inert gases and liquids): (gamma, p_inf) when the EOS is
+  p = (gamma - 1) rho e - gamma p_inf (an ideal gas has p_inf = 0), which the exact Riemann
+  solver of the analysis handles; None otherwise.
+
+`fvsph_cli/eos/__init__.py` lists the modules; nothing else names an EOS.
+
+Each module's ``update`` is its own few-line loop over its own ``pressure_sound``: Numba does
+not cache a loop that takes the pressure function as an argument or from a closure (tried:
+it compiles again in every process), and a cold start would pay for it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class CJState:
+    """CJ state: detonation speed D, pressure p, density rho, particle velocity u, sound speed c."""
+
+    D: float
+    p: float
+    rho: float
+    u: float
+    c: float
+
+
+# fail(relative key path, problem, value, allowed): raises the case error of a body's key
+Fail = Callable[[tuple, str, Any, str], None]
+
+
+def parameter_row(mat: Mapping[str, Any], names: tuple[str, ...]) -> np.ndarray:
+    """The flat float64 row of a material's values `names`, in that order (for Numba)."""
+    return np.array([float(mat[k]) for k in names])

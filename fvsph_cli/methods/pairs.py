@@ -1,0 +1,186 @@
+"""The pair terms every SPH method here shares (DESIGN §4.2): the continuity sum, the momentum
+and energy sums with Monaghan's viscosity and artificial heat, over CSR neighbour lists.
+
+All sums run over the lists of the real particles; j indexes real particles and mirror ghosts
+(arrays are of length n_all, ghosts after the reals). Per-particle quantities a pair needs
+from j (divergence, f) are copied to the ghosts from their source particle.
+
+A method picks how its pressure term takes the kernel (`PRESSURE_FORMS`):
+  MEAN_H           (p_i/rho_i^2 + p_j/rho_j^2) grad W(h_ij): traditional SPH;
+  MEAN_H_WEIGHTED  (f_i p_i/rho_i^2 + f_j p_j/rho_j^2) grad W(h_ij): the seed's eq. 12;
+  OWN_H            f_i p_i/rho_i^2 grad W(h_i) + f_j p_j/rho_j^2 grad W(h_j): the grad-h form.
+The viscous and heat terms always use W(h_ij).
+"""
+
+import math
+
+from numba import njit, prange
+
+from fvsph_cli.kernels import kernel_dwdh, kernel_dwdr
+
+MEAN_H, MEAN_H_WEIGHTED, OWN_H = 0, 1, 2
+PRESSURE_FORMS = {"mean_h": MEAN_H, "mean_h_weighted": MEAN_H_WEIGHTED, "own_h": OWN_H}
+
+
+@njit(cache=True)
+def copy_to_ghosts(arr, n_real, ghost_src):
+    for g in range(ghost_src.shape[0]):
+        arr[n_real + g] = arr[ghost_src[g]]
+
+
+@njit(cache=True)
+def copy_values(n, src, dst):
+    for i in range(n):
+        dst[i] = src[i]
+
+
+@njit(cache=True)
+def fill_value(n, arr, value):
+    for i in range(n):
+        arr[i] = value
+
+
+@njit(cache=True)
+def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
+    """Monaghan (1992) artificial viscosity Pi_ij and mu_ij, for approaching pairs only."""
+    if vr >= 0.0:
+        return 0.0, 0.0
+    mu = h_ij * vr / (r2 + 0.01 * h_ij * h_ij)
+    return (-alpha * c_ij * mu + beta * mu * mu) / rho_ij, mu
+
+
+@njit(cache=True, parallel=True)
+def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own):
+    """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
+    f_i (eq. 15) and the own-h continuity sum g_own_i = sum_j m_j v_ij . grad W(r_ij, h_i)."""
+    for i in prange(n_real):
+        s_d0 = 0.0
+        s_dwdh = m[i] * kernel_dwdh(0.0, h[i], dim)  # self term j = i: dW(0, h)/dh != 0
+        s_own = 0.0
+        for k in range(start[i], start[i + 1]):
+            j = idx[k]
+            r2 = 0.0
+            vr = 0.0
+            for a in range(dim):
+                dx = x[i, a] - x[j, a]
+                r2 += dx * dx
+                vr += (v[i, a] - v[j, a]) * dx
+            r = math.sqrt(r2)
+            rr = r if r > 0.0 else 1.0  # coincident particles: dW/dr(0) = 0, no gradient
+            h_ij = 0.5 * (h[i] + h[j])
+            # v_ij . grad_i W = (v_ij . r_ij / r) dW/dr
+            s_d0 += m[j] * vr * kernel_dwdr(r, h_ij, dim) / rr
+            if grad_h:
+                s_dwdh += m[j] * kernel_dwdh(r, h[i], dim)
+                s_own += m[j] * vr * kernel_dwdr(r, h[i], dim) / rr
+        d0[i] = s_d0
+        divv[i] = -s_d0 / rho[i]
+        if grad_h:
+            f[i] = 1.0 / (1.0 + h[i] * s_dwdh / (dim * rho[i]))  # seed eq. 15
+            g_own[i] = s_own
+
+
+@njit(cache=True, parallel=True)
+def force_pass(
+    form,
+    dim,
+    n_real,
+    x,
+    v,
+    rho,
+    u,
+    h,
+    m,
+    p,
+    cs,
+    f,
+    divv,
+    start,
+    idx,
+    alpha,
+    beta,
+    g1,
+    g2,
+    drho_energy,
+    acc,
+    du,
+    mu_max,
+):
+    """Momentum and energy rates with viscosity and artificial heat; mu_max for the time step.
+    `form` is one of PRESSURE_FORMS; the energy rate is (p_i/rho_i^2) drho_energy_i plus the
+    viscous work and the heat."""
+    for i in prange(n_real):
+        P_i = p[i] / (rho[i] * rho[i])
+        # artificial heat coefficient, Monaghan 1992 / Fulk 1994
+        q_i = g1 * h[i] * cs[i] + g2 * h[i] * h[i] * (abs(divv[i]) - divv[i])
+        ax = 0.0
+        ay = 0.0
+        az = 0.0
+        visc_work = 0.0
+        heat = 0.0
+        mu_i = 0.0
+        for k in range(start[i], start[i + 1]):
+            j = idx[k]
+            dx0 = x[i, 0] - x[j, 0]
+            dx1 = x[i, 1] - x[j, 1]
+            dx2 = x[i, 2] - x[j, 2]
+            r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero
+            vr = (v[i, 0] - v[j, 0]) * dx0 + (v[i, 1] - v[j, 1]) * dx1 + (v[i, 2] - v[j, 2]) * dx2
+            r = math.sqrt(r2)
+            rr = r if r > 0.0 else 1.0  # coincident particles: dW/dr(0) = 0, no gradient
+            h_ij = 0.5 * (h[i] + h[j])
+            rho_ij = 0.5 * (rho[i] + rho[j])
+            dwdr_ij = kernel_dwdr(r, h_ij, dim)
+            P_j = p[j] / (rho[j] * rho[j])
+            pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
+            mu_i = max(mu_i, abs(mu))
+            if form == MEAN_H:
+                coef = m[j] * (P_i + P_j + pi_ij) * dwdr_ij / rr
+            elif form == MEAN_H_WEIGHTED:
+                coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * dwdr_ij / rr
+            else:
+                coef = (
+                    m[j]
+                    * (
+                        f[i] * P_i * kernel_dwdr(r, h[i], dim)
+                        + f[j] * P_j * kernel_dwdr(r, h[j], dim)
+                        + pi_ij * dwdr_ij
+                    )
+                    / rr
+                )
+            ax -= coef * dx0
+            ay -= coef * dx1
+            az -= coef * dx2
+            visc_work += 0.5 * m[j] * pi_ij * vr * dwdr_ij / rr
+            q_j = g1 * h[j] * cs[j] + g2 * h[j] * h[j] * (abs(divv[j]) - divv[j])
+            heat += (
+                m[j]
+                * (q_i + q_j)
+                * (u[i] - u[j])
+                * r
+                * dwdr_ij
+                / (rho_ij * (r2 + 0.01 * h_ij * h_ij))
+            )  # 2 * q_bar = q_i + q_j
+        acc[i, 0] = ax
+        acc[i, 1] = ay
+        acc[i, 2] = az
+        du[i] = P_i * drho_energy[i] + visc_work + heat
+        mu_max[i] = mu_i
+
+
+def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
+    """The continuity pass over the extended arrays; divv (and f with grad_h) to the ghosts."""
+    a = arrays
+    continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["rho"], a["h"], a["m"], nbr[0], nbr[1],
+                    a["d0"], a["divv"], a["f"], a["g_own"])  # fmt: skip
+    copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
+
+
+def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) -> None:
+    """The force pass over the extended arrays (f copied to the ghosts first), with the energy
+    rate built on arrays["drho"]; `coefficients` = (alpha, beta, g1, g2)."""
+    a = arrays
+    copy_to_ghosts(a["f"], n_real, a["ghost_src"])
+    force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
+               a["cs"], a["f"], a["divv"], nbr[0], nbr[1], *coefficients, a["drho"], a["acc"],
+               a["du"], a["mu_max"])  # fmt: skip
