@@ -109,6 +109,7 @@ def test_node_at():
     assert schema.node_at(["bodies", "0", "spacing"]).unit == "m"
     assert schema.node_at(["materials", "TNT", "D"]).unit == "m/s"
     assert schema.node_at(["solver", "fvsph"]) is METHODS["fvsph"].parameters
+    assert schema.node_at(["materials", "water", "p_inf"]).unit == "Pa"
     assert schema.node_at(["detonators", "0", "normal"]).name == "normal"
     assert schema.node_at(["nope"]) is None
     assert schema.node_at(["solver", "cfl", "x"]) is None
