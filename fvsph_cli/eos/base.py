@@ -1,6 +1,6 @@
 """What every equation-of-state module declares (the EOS protocol), and the CJ state type.
 
-An EOS module (`jwl.py`, `ideal_gas.py`) has the same parts:
+An EOS module (one file of this package: `jwl.py`, `ideal_gas.py`, ...) has the same parts:
 
 - ``NAME``: its ``eos = "..."`` value; ``VARIANT``: its case keys (a schema `Variant`);
 - ``EXPLOSIVE``: whether its bodies detonate (then they need a detonator and the module has

@@ -9,6 +9,7 @@ import numpy as np
 from numba import njit
 
 from fvsph_cli.case.keys import FLOAT, Key, Variant
+from fvsph_cli.eos import stiffened_gas
 from fvsph_cli.eos.base import Fail, parameter_row
 
 NAME = "ideal_gas"
@@ -63,18 +64,8 @@ def params(mat: dict[str, Any]) -> np.ndarray:
 
 def initial_state(body: dict, mat: dict, fail: Fail) -> None:
     """rho from the material's rho0 unless given; p from u or u from p (material p0 if
-    neither is given)."""
-    rho = body.setdefault("rho", mat["rho0"])
-    gm1 = mat["gamma"] - 1.0
-    if "p" in body and "u" in body:
-        if not math.isclose(body["p"], gm1 * rho * body["u"], rel_tol=1e-9, abs_tol=0.0):
-            fail((), "give p or u, not both (they disagree)", {"p": body["p"], "u": body["u"]},
-                 "p or u")  # fmt: skip
-    elif "u" in body:
-        body["p"] = gm1 * rho * body["u"]
-    else:
-        body.setdefault("p", mat["p0"])
-        body["u"] = body["p"] / (gm1 * rho)
+    neither is given): the stiffened gas's rule with p_inf = 0."""
+    stiffened_gas.body_state(body, mat, mat["gamma"], 0.0, fail)
 
 
 def stiffened_form(mat: dict) -> tuple[float, float]:
