@@ -4,8 +4,9 @@ A body's particles are the points of a lattice (``body["lattice"]``, see `lattic
 ``body["spacing"]`` that lie inside its shape and outside every `subtract` shape, and, for
 each axis named in the case's ``domain.symmetry``, on the side x_axis >= 0 (the part of the
 body a mirror model keeps). The 1D segment is filled exactly instead: round(length / spacing)
-cell-centred points. The particles share the body's net geometric volume (`net_volume`) as the
-geometry says (Cartesian: equally), so the masses sum to rho times that volume.
+cell-centred points. The particles share the body's net geometric volume (`net_volume`; of
+revolution in curvilinear coordinates) as the geometry says (Cartesian: equally; curvilinear:
+by the revolved volume of each one's cell), so the masses sum to rho times that volume.
 """
 
 from collections.abc import Mapping, Sequence
@@ -61,7 +62,7 @@ def fill_body(body: Mapping, geometry: Geometry | int, symmetry: Sequence[str] =
     (or a dimension with the case's ``domain.symmetry``)."""
     if not isinstance(geometry, Geometry):
         geometry = Geometry(int(geometry), tuple(symmetry))
-    dim, symmetry = geometry.dimension, geometry.symmetry
+    dim, symmetry = geometry.dimension, geometry.mirror_symmetry
     shape = body["shape"]
     spacing = float(body["spacing"])
     axes = [AXES[s] for s in symmetry]
@@ -75,5 +76,6 @@ def fill_body(body: Mapping, geometry: Geometry | int, symmetry: Sequence[str] =
         kind = body.get("lattice", "cubic")
         chunks = [_keep(body, c, axes) for c in lattice.points(kind, lo, hi, spacing)]
         pts = np.concatenate(chunks) if chunks else np.zeros((0, 3))
-    volumes = geometry.particle_volumes(pts, net_volume(body, dim, symmetry))
+    volume = net_volume(body, dim, symmetry, geometry.curvature)
+    volumes = geometry.particle_volumes(pts, volume, spacing)
     return Filled(pts, spacing, volumes)

@@ -1,10 +1,14 @@
 """The geometry of a problem: dimension, coordinate system and mirror planes, in one object.
 
 Everything that used to take an integer `dim` and a list of symmetry axes takes a `Geometry`.
-Positions are always stored as (N, 3) arrays, zero beyond the dimension. Today the coordinates
-are Cartesian; an axisymmetric (r-z) system adds its name here, its particle volumes in
-`particle_volumes` (2 pi r dA instead of one cell's volume: masses are then not uniform within a
-body) and its kernel dimension in `kernel_dimension`.
+Positions are always stored as (N, 3) arrays, zero beyond the dimension. The coordinates
+(``domain.geometry``) are Cartesian, or curvilinear with the radius r >= 0 in the first
+column: "axisymmetric" (2D: r, z; each particle a ring), "cylindrical" (1D: r; a cylindrical
+shell per unit length) or "spherical" (1D: r; a spherical shell). A curvilinear particle stands
+for the volume A_k r^k dA of its revolved cell (k = `curvature`: 1 with A_1 = 2 pi, 2 with
+A_2 = 4 pi; `particle_volumes`), so masses are not uniform within a body; the kernel works in
+the meridian plane (`kernel_dimension` = dimension) and the axis (or centre) r = 0 is a mirror
+plane of its own (`mirror_symmetry`), not one of ``domain.symmetry``.
 
 Mirror planes are the symmetry planes x_a = 0 (``domain.symmetry``) followed by the rigid walls
 (``[[walls]]``): a plane n . x = c, n the unit normal into the material. Both are reflecting
@@ -23,7 +27,12 @@ from dataclasses import dataclass
 import numpy as np
 
 AXES = {"x": 0, "y": 1, "z": 2}
-COORDINATES = ("cartesian",)
+COORDINATES = ("cartesian", "axisymmetric", "cylindrical", "spherical")
+# curvature k of each coordinate system: a particle at radius r stands for A_k r^k of volume
+# per unit area of its cell in the meridian plane (per unit length in 1D)
+CURVATURE = {"cartesian": 0, "axisymmetric": 1, "cylindrical": 1, "spherical": 2}
+DIMENSIONS = {"cartesian": (1, 2, 3), "axisymmetric": (2,), "cylindrical": (1,), "spherical": (1,)}
+REVOLUTION = {0: 1.0, 1: 2.0 * np.pi, 2: 4.0 * np.pi}  # A_k
 
 
 @dataclass(frozen=True)
@@ -40,6 +49,12 @@ class Geometry:
             raise ValueError(f"dimension must be 1, 2 or 3; got {self.dimension!r}")
         if self.coordinates not in COORDINATES:
             raise ValueError(f"coordinates must be one of {COORDINATES}; got {self.coordinates!r}")
+        if self.dimension not in DIMENSIONS[self.coordinates]:
+            raise ValueError(
+                f"{self.coordinates} coordinates need dimension {DIMENSIONS[self.coordinates]}"
+            )
+        if self.curvature and "x" in self.symmetry:
+            raise ValueError("the axis r = 0 is a mirror already in curvilinear coordinates")
         for axis in self.symmetry:
             if AXES.get(axis, 3) >= self.dimension:
                 raise ValueError(f"symmetry axis {axis!r} needs a larger dimension")
@@ -48,7 +63,8 @@ class Geometry:
     def from_domain(cls, domain, walls=()) -> Geometry:
         """From the typed `[domain]` table of a case and its `[[walls]]` entries."""
         pairs = tuple((_padded(w.point), _padded(w.normal)) for w in walls)
-        return cls(int(domain.dimension), tuple(domain.symmetry), walls=pairs)
+        coordinates = getattr(domain, "geometry", "cartesian")
+        return cls(int(domain.dimension), tuple(domain.symmetry), coordinates, pairs)
 
     @classmethod
     def from_params(cls, params) -> Geometry:
@@ -61,20 +77,37 @@ class Geometry:
         return self.dimension
 
     @property
+    def curvature(self) -> int:
+        """k: 0 Cartesian, 1 axisymmetric or cylindrical, 2 spherical."""
+        return CURVATURE[self.coordinates]
+
+    @property
+    def revolution(self) -> float:
+        """A_k: a particle at radius r stands for A_k r^k per unit of its cell (1 Cartesian)."""
+        return float(REVOLUTION[self.curvature])
+
+    @property
+    def mirror_symmetry(self) -> tuple[str, ...]:
+        """Every mirror plane x_a = 0: the axis r = 0 first in curvilinear coordinates, then
+        ``domain.symmetry``."""
+        return (("x",) if self.curvature else ()) + tuple(self.symmetry)
+
+    @property
     def mirror_axes(self) -> np.ndarray:
-        """Axis index of each symmetry plane, in the order given (int64, for Numba)."""
-        return np.array([AXES[a] for a in self.symmetry], dtype=np.int64)
+        """Axis index of each mirror plane x_a = 0 (`mirror_symmetry`; int64, for Numba)."""
+        return np.array([AXES[a] for a in self.mirror_symmetry], dtype=np.int64)
 
     @property
     def planes(self) -> tuple[np.ndarray, np.ndarray]:
         """(normals (k, 3), offsets (k,)) of every mirror plane n . x = c: the symmetry planes
         in the order given, then the walls (normal into the material)."""
-        normals = np.zeros((len(self.symmetry) + len(self.walls), 3))
+        mirrors = self.mirror_symmetry
+        normals = np.zeros((len(mirrors) + len(self.walls), 3))
         offsets = np.zeros(normals.shape[0])
-        for b, axis in enumerate(self.symmetry):
+        for b, axis in enumerate(mirrors):
             normals[b, AXES[axis]] = 1.0
         for k, (point, normal) in enumerate(self.walls):
-            b = len(self.symmetry) + k
+            b = len(mirrors) + k
             normals[b] = normal
             offsets[b] = float(np.dot(normals[b], point))
         return normals, offsets
@@ -110,11 +143,28 @@ class Geometry:
             out[:, k] = (points - np.asarray(point)) @ np.asarray(normal)
         return out
 
-    def particle_volumes(self, points: np.ndarray, net_volume: float) -> np.ndarray:
+    def particle_volumes(
+        self, points: np.ndarray, net_volume: float, spacing: float = 0.0
+    ) -> np.ndarray:
         """The volume each particle of a body stands for; they sum to the body's net volume
-        (Cartesian: equal shares)."""
+        (of revolution in curvilinear coordinates). Cartesian: equal shares. Curvilinear: in
+        proportion to the revolved volume of each particle's cell, A_1 r dA for a ring (exact
+        for a rectangular cell, by Pappus) and the shell between r -/+ spacing / 2 in 1D; the
+        scaling to the net volume corrects the cells a curved or slanted boundary cuts."""
         n = points.shape[0]
-        return np.full(n, net_volume / n if n else 0.0)
+        if not n:
+            return np.zeros(0)
+        if not self.curvature:
+            return np.full(n, net_volume / n)
+        r = points[:, 0]
+        k = self.curvature
+        if self.dimension == 1 and spacing > 0.0:
+            outer = r + 0.5 * spacing
+            inner = np.maximum(r - 0.5 * spacing, 0.0)
+            weight = (outer ** (k + 1) - inner ** (k + 1)) / (k + 1)
+        else:
+            weight = r**k
+        return net_volume * weight / weight.sum()
 
 
 def _padded(values) -> tuple[float, float, float]:

@@ -21,11 +21,13 @@ from collections.abc import Callable
 
 import numpy as np
 
-from fvsph_cli.geometry.shapes import bounds, contains, symmetric, volume
+from fvsph_cli.geometry.shapes import bounds, contains, revolved_volume, symmetric, volume
 
 AXES = {"x": 0, "y": 1, "z": 2}
 SAMPLE = {1: 4096, 2: 256, 3: 48}  # points per axis of a hole's inside test
 CELLS = {1: 1 << 20, 2: 1 << 22, 3: 1 << 22}  # cells of a sub-lattice count
+
+_REVOLUTION = {1: 2.0 * math.pi, 2: 4.0 * math.pi}  # A_k of a curvature k (Geometry.revolution)
 
 Mask = Callable[[np.ndarray], np.ndarray]
 
@@ -38,9 +40,12 @@ def _cell_centres(lo: np.ndarray, hi: np.ndarray, per_axis: list[int]) -> np.nda
     return np.stack([g.ravel() for g in grid], axis=1)
 
 
-def count_volume(inside: Mask, lo: np.ndarray, hi: np.ndarray, cells: int | None = None) -> float:
+def count_volume(
+    inside: Mask, lo: np.ndarray, hi: np.ndarray, cells: int | None = None, curvature: int = 0
+) -> float:
     """Volume of {inside} within the box [lo, hi], counted on a sub-lattice of ~`cells` cells
-    with one (seeded, so repeatable) random point in each."""
+    with one (seeded, so repeatable) random point in each; with a curvature k > 0 each point
+    counts A_k r^k of volume per unit cell (r = its first coordinate, >= 0: a revolved cell)."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     dim = lo.size
     extent = hi - lo
@@ -50,7 +55,7 @@ def count_volume(inside: Mask, lo: np.ndarray, hi: np.ndarray, cells: int | None
     step = (float(np.prod(extent)) / cells) ** (1.0 / dim)
     per_axis = [max(1, math.ceil(e / step)) for e in extent]
     cell = float(np.prod(extent / per_axis))
-    count = 0
+    count = 0.0
     # slab by slab along the first axis, so memory stays bounded
     slab = max(1, (1 << 20) // max(1, math.prod(per_axis[1:])))
     width = extent[0] / per_axis[0]
@@ -64,7 +69,11 @@ def count_volume(inside: Mask, lo: np.ndarray, hi: np.ndarray, cells: int | None
         # less error than cell centres, which resonate with shapes aligned to the grid
         jitter = np.random.default_rng(start).random((pts.shape[0], dim)) - 0.5
         pts[:, :dim] += jitter * (extent / per_axis)
-        count += int(np.count_nonzero(inside(pts)))
+        hit = inside(pts)
+        if curvature:
+            count += float((np.abs(pts[hit, 0]) ** curvature).sum()) * _REVOLUTION[curvature]
+        else:
+            count += int(np.count_nonzero(hit))
     return count * cell
 
 
@@ -79,13 +88,16 @@ def _clip_box(lo: np.ndarray, hi: np.ndarray, axes: list[int]) -> tuple[np.ndarr
     return lo, hi
 
 
-def clipped_volume(shape: dict, dim: int, axes: list[int]) -> float:
+def clipped_volume(shape: dict, dim: int, axes: list[int], curvature: int = 0) -> float:
     """Volume of the shape on the side x_a >= 0 of each axis a: analytic when the shape is
-    symmetric about each plane that cuts it, else counted."""
+    symmetric about each plane that cuts it, else counted. With a curvature (axis 0 the
+    radius, always cut at 0) the volume of revolution of that part."""
     lo, hi = bounds(shape, dim)
     factor = 1.0
     cut = []
     for a in axes:
+        if curvature and a == 0:
+            continue  # the revolved measure keeps r >= 0 itself
         if lo[a] >= 0.0:
             continue
         if hi[a] <= 0.0:
@@ -94,11 +106,14 @@ def clipped_volume(shape: dict, dim: int, axes: list[int]) -> float:
             factor *= 0.5
         else:
             cut.append(a)
-    if not cut:
-        return factor * volume(shape, dim)
+    whole = revolved_volume(shape, dim, curvature) if curvature else volume(shape, dim)
+    if not cut and whole is not None:
+        return factor * whole
+    if curvature:
+        cut = [0, *cut]
     clo, chi = _clip_box(lo, hi, cut)
     clip = _clip_mask(cut)
-    counted = count_volume(lambda p: contains(shape, p) & clip(p), clo, chi)
+    counted = count_volume(lambda p: contains(shape, p) & clip(p), clo, chi, curvature=curvature)
     # the symmetric planes were accounted for by `factor`; count the rest on the full side
     return factor * counted
 
@@ -133,11 +148,14 @@ def _disjoint(a: dict, b: dict, dim: int) -> bool:
     return not (np.any(contains(b, _samples(a, dim))) or np.any(contains(a, _samples(b, dim))))
 
 
-def net_volume(body: dict, dim: int, symmetry=()) -> float:
+def net_volume(body: dict, dim: int, symmetry=(), curvature: int = 0) -> float:
     """Geometric volume (length, area) of a body: its shape minus its `subtract` shapes,
-    keeping only the side x_a >= 0 of each axis a in `symmetry` (names 'x', 'y', 'z')."""
+    keeping only the side x_a >= 0 of each axis a in `symmetry` (names 'x', 'y', 'z'). With a
+    curvature k (`Geometry.curvature`) the volume of revolution of the part r = x_0 >= 0."""
     shape = body["shape"]
     axes = [AXES[s] for s in symmetry]
+    if curvature and 0 not in axes:
+        axes = [0, *axes]
     box = bounds(shape, dim)
     clip = _clip_mask(axes)
     holes = [h for h in body.get("subtract", []) if _meets(box, bounds(h, dim))]
@@ -151,10 +169,12 @@ def net_volume(body: dict, dim: int, symmetry=()) -> float:
     if all(_disjoint(holes[i], holes[j], dim) for i in range(len(holes)) for j in range(i)):
         for hole in holes:
             if hole_inside(hole, shape, dim):
-                removed += clipped_volume(hole, dim, axes)
+                removed += clipped_volume(hole, dim, axes, curvature)
             else:  # the part of the hole inside the (clipped) shape
                 lo, hi = _clip_box(*_overlap_box([box, bounds(hole, dim)]), axes)
-                removed += count_volume(lambda p, h=hole: contains(h, p) & in_body(p), lo, hi)
+                removed += count_volume(
+                    lambda p, h=hole: contains(h, p) & in_body(p), lo, hi, curvature=curvature
+                )
     else:  # overlapping holes: count their union inside the (clipped) shape
         lo = np.min([bounds(h, dim)[0] for h in holes], axis=0)
         hi = np.max([bounds(h, dim)[1] for h in holes], axis=0)
@@ -166,5 +186,5 @@ def net_volume(body: dict, dim: int, symmetry=()) -> float:
                 hit |= contains(hole, p)
             return hit & in_body(p)
 
-        removed = count_volume(in_a_hole, lo, hi)
-    return max(0.0, clipped_volume(shape, dim, axes) - removed)
+        removed = count_volume(in_a_hole, lo, hi, curvature=curvature)
+    return max(0.0, clipped_volume(shape, dim, axes, curvature) - removed)

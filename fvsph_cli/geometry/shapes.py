@@ -247,6 +247,48 @@ def symmetric(shape: dict, axis: int) -> bool:
     return bool(SHAPES[shape["kind"]].symmetric(shape, axis))
 
 
+def _centroid_r(shape: dict) -> float:
+    """The first coordinate of a 2D shape's centroid."""
+    kind = shape["kind"]
+    if kind == "rectangle":
+        return 0.5 * (shape["lo"][0] + shape["hi"][0])
+    if kind == "circle":
+        return float(shape["center"][0])
+    fraction = 0.5 if kind == "cylinder" else 1.0 / 3.0  # a triangle's: a third from the base
+    return float(_vec(shape, "base")[0] + fraction * shape["length"] * _unit(shape)[0])
+
+
+def _revolved_across_axis(shape: dict) -> float | None:
+    """Volume swept by the half x_0 >= 0 of a 2D shape symmetric about x_0 = 0: the solid of
+    revolution it is the meridian section of (None where that is not a 3D kind)."""
+    kind = shape["kind"]
+    if kind == "rectangle":
+        return math.pi * shape["hi"][0] ** 2 * (shape["hi"][1] - shape["lo"][1])
+    if kind == "circle":
+        return 4.0 / 3.0 * math.pi * shape["radius"] ** 3
+    if _axis_in_plane(shape, 0):  # a cylinder or cone along the axis
+        return float(SHAPES[kind].volume(shape, 3))
+    return None
+
+
+def revolved_volume(shape: dict, dim: int, curvature: int) -> float | None:
+    """Analytic volume of revolution of the part x_0 >= 0 of a shape (curvature 1: about the
+    axis x_0 = 0 in 2D, a cylinder per unit length in 1D; 2: a sphere in 1D), or None where it
+    is not analytic (a 2D shape the axis cuts unsymmetrically). Pappus in 2D: 2 pi A r_c."""
+    if dim == 1:
+        x0, x1 = max(shape["x0"], 0.0), shape["x1"]
+        area = 2.0 * math.pi if curvature == 1 else 4.0 * math.pi
+        return area * max(x1 ** (curvature + 1) - x0 ** (curvature + 1), 0.0) / (curvature + 1)
+    lo, hi = bounds(shape, dim)
+    if hi[0] <= 0.0:
+        return 0.0
+    if lo[0] >= 0.0:
+        return 2.0 * math.pi * volume(shape, dim) * _centroid_r(shape)
+    if symmetric(shape, 0):
+        return _revolved_across_axis(shape)
+    return None
+
+
 def dimension_of(shape: dict) -> int:
     """The dimension a shape's keys are written in (the length of its vectors)."""
     kind = shape["kind"]
