@@ -373,12 +373,14 @@ def run_case(
     handler = attach_log(outdir, verbosity)
     try:
         params = case_params(case)
+        geometry = params.domain.geometry
         log.info(
-            "fvsph %s: %s | method %s | %dD | %d particles | t_end %.4g s",
+            "fvsph %s: %s | method %s | %dD%s | %d particles | t_end %.4g s",
             __version__,
             params.title,
             params.solver.method,
             state.dim,
+            "" if geometry == "cartesian" else f" {geometry}",
             state.n,
             params.solver.t_end,
         )
@@ -593,6 +595,7 @@ def estimate(case: dict) -> dict:
     return {
         "title": params.title,
         "dimension": state.dim,
+        "geometry": params.domain.geometry,
         "symmetry": ", ".join(params.domain.symmetry) or "none",
         "method": params.solver.method,
         "particles": state.n,

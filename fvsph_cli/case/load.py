@@ -393,12 +393,34 @@ def _ordered(values: dict, table: Table) -> dict:
 
 def _check_domain(v: _Validator, domain: dict, path: KeyPath) -> dict:
     axes = "xyz"[: domain["dimension"]]
+    geometry = domain["geometry"]
+    need = CURVILINEAR_DIMENSION.get(geometry)
+    if need is not None and domain["dimension"] != need:
+        dim = domain["dimension"]
+        v.fail(path + ("geometry",), f"needs domain.dimension = {need}, but domain.dimension = "
+               f"{dim}", geometry, f"'cartesian' in {dim}D")  # fmt: skip
     for i, axis in enumerate(domain["symmetry"]):
         if axis not in axes:
             need = "xyz".index(axis) + 1
             problem = f"axis {axis!r} needs domain.dimension >= {need}"
             v.fail(path + ("symmetry", i), problem, axis, ", ".join(repr(a) for a in axes))
+        if axis == "x" and geometry != "cartesian":
+            problem = f"the axis r = 0 is always a mirror in {geometry} geometry; remove 'x'"
+            allowed = "'y' (the plane z = 0)" if need == 2 else "none"
+            v.fail(path + ("symmetry", i), problem, axis, allowed)
     return domain
+
+
+# the dimension each curvilinear domain.geometry needs
+CURVILINEAR_DIMENSION = {"axisymmetric": 2, "cylindrical": 1, "spherical": 1}
+
+
+def _mirrors(v: _Validator) -> list[str]:
+    """The mirror planes x_a = 0 that cut bodies: domain.symmetry, and the axis r = 0 in
+    curvilinear geometry (the modelled part has r >= 0)."""
+    domain = v.root["domain"]
+    curved = domain.get("geometry", "cartesian") != "cartesian"
+    return (["x"] if curved else []) + list(domain["symmetry"])
 
 
 def _expand_preset(v: _Validator, raw: Any, path: KeyPath) -> Any:
@@ -423,7 +445,7 @@ def _finish_body(v: _Validator, body: dict, path: KeyPath) -> dict:
     module.initial_state(body, material, fail)
     if _condensed(module, material):
         plausible.density(body["rho"], ("rho",), fail)
-    symmetry = v.root["domain"]["symmetry"]
+    symmetry = _mirrors(v)
     plausible.body_size(body, v.dimension, symmetry, module.EXPLOSIVE, fail)
     body.setdefault("v", [0.0] * v.dimension)
     return _ordered(body, schema.BODY)
@@ -457,7 +479,7 @@ def _resolve_count(v: _Validator, body: dict, path: KeyPath) -> None:
     dim = v.dimension
     if dim == 1 and body["lattice"] != "cubic":
         v.fail(path + ("lattice",), "needs domain.dimension >= 2", body["lattice"], "'cubic'")
-    symmetry = v.root["domain"]["symmetry"]
+    symmetry = _mirrors(v)
     size = _net_size(body, dim, symmetry)
     if size <= 0.0:
         if symmetry and _net_size(body, dim, ()) > 0.0:
@@ -578,6 +600,15 @@ def _check_ignition_growth(v: _Validator, burn: dict, path: KeyPath) -> None:
 
 def _check_solver(v: _Validator, solver: dict, path: KeyPath) -> dict:
     plausible.h_factor(solver["h_factor"], path + ("h_factor",), v.warn)
+    geometry = v.root["domain"]["geometry"]
+    if geometry != "cartesian" and not METHODS[solver["method"]].curvilinear:
+        allowed = ", ".join(repr(n) for n, m in METHODS.items() if m.curvilinear)
+        v.fail(path + ("method",), f"does not run in {geometry} geometry (docs/axisymmetric.md: "
+               "why not)", solver["method"], allowed)  # fmt: skip
+    form = solver["fvsph"]["form"]
+    if geometry != "cartesian" and solver["method"] == "fvsph" and form != "consistent":
+        v.fail(path + ("fvsph", "form"), f"has no {geometry} form (docs/axisymmetric.md)",
+               solver["fvsph"]["form"], "'consistent'")  # fmt: skip
     if solver["free_surface"] != "none" and "rho" in METHODS[solver["method"]].summed:
         v.fail(path + ("free_surface",), f"needs a method that integrates the density "
                f"({solver['method']} sums it)", solver["free_surface"],
@@ -611,6 +642,12 @@ def _finish_wall(v: _Validator, wall: dict, path: KeyPath) -> dict:
         v.fail(path + ("normal",), "must be non-zero", wall["normal"], "a non-zero vector")
     if abs(norm - 1.0) > 1e-12:
         wall["normal"] = [x / norm for x in wall["normal"]]
+    geometry = v.root["domain"]["geometry"]
+    if geometry != "cartesian" and (v.dimension == 1 or abs(wall["normal"][0]) > 1e-12):
+        # a mirror across r = c is not the image of a ring or shell: its masses differ
+        v.fail(path + ("normal",), f"a wall in {geometry} geometry must be normal to the axis",
+               wall["normal"], "[0, 1] or [0, -1] (a plane z = c) in axisymmetric geometry; "
+               "no walls in 1D curvilinear geometry")  # fmt: skip
     return wall
 
 

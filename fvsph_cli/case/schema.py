@@ -62,6 +62,15 @@ DOMAIN = Table(
     keys=(
         Key("dimension", INT, 1, bounds="[1, 3]", doc="spatial dimension: 1, 2 or 3"),
         Key(
+            "geometry",
+            STR,
+            "cartesian",
+            choices=("cartesian", "axisymmetric", "cylindrical", "spherical"),
+            doc="coordinates: 'axisymmetric' = r-z (dimension 2, r the first coordinate), "
+            "'cylindrical' or 'spherical' = radius r only (dimension 1); r >= 0, the axis or "
+            "centre a mirror (docs/axisymmetric.md)",
+        ),
+        Key(
             "symmetry",
             STRS,
             [],
@@ -71,7 +80,12 @@ DOMAIN = Table(
             "in 1D 'x' is a rigid wall at x = 0; other ends are free (vacuum)",
         ),
     ),
-    notes=("Each symmetry axis must exist in the dimension ('y' needs dimension >= 2).",),
+    notes=(
+        "Each symmetry axis must exist in the dimension ('y' needs dimension >= 2).",
+        "In curvilinear geometry the axis r = 0 is always a mirror: 'x' may not be listed; in "
+        "r-z 'y' is the plane z = 0. Particles stand for rings (shells in 1D), so their "
+        "masses grow with r.",
+    ),
 )
 
 # --------------------------------------------------------------------------- materials

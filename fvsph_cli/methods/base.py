@@ -18,6 +18,8 @@ A method is one class in one module of this package, with the same parts:
 - ``iteration``: the key path of the table whose tolerance and max_iterations bound an
   iteration the method runs ("" if it runs none); a run whose iteration does not converge
   fails with the code ``not_converged``;
+- ``curvilinear``: whether it runs in axisymmetric, cylindrical and spherical geometry
+  (`domain.geometry`; its pair terms take the kernel density eta, `methods/pairs.py`);
 - ``label()``: its name in reports (fvsph's seed form reads "fvsph-literal");
   ``description()``: the same for figure titles ("fvsph (literal)").
 
@@ -40,6 +42,7 @@ class Method:
     work: ClassVar[tuple[str | tuple[str, int], ...]] = ()
     iteration: ClassVar[str] = ""
     time_step_coefficients: ClassVar[tuple[float, float] | None] = None
+    curvilinear: ClassVar[bool] = False
 
     def __init__(self, solver) -> None:
         """`solver`: the typed [solver] table of the case."""

@@ -121,6 +121,7 @@ def consistent_rates(dim: int, n: int, arrays: dict, nbr, coefficients) -> dict:
 
 class FVSPH(Method):
     name = "fvsph"
+    curvilinear = True  # the consistent form, in the area form of methods/rings.py
     parameters = PARAMETERS
     work = ("hdot", "d_iter", "d_new")  # the literal form's coupled rho/h iteration
     iteration = "solver.fvsph"

@@ -59,9 +59,11 @@ def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
 
 
 @njit(cache=True, parallel=True)
-def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own):
+def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
+                    f_max):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
-    f_i (eq. 15) and the own-h continuity sum g_own_i = sum_j m_j v_ij . grad W(r_ij, h_i)."""
+    f_i (eq. 15; at most f_max) and the own-h continuity sum g_own_i = sum_j m_j v_ij . grad
+    W(r_ij, h_i)."""
     for i in prange(n_real):
         s_d0 = 0.0
         s_dwdh = m[i] * kernel_dwdh(0.0, h[i], dim)  # self term j = i: dW(0, h)/dh != 0
@@ -85,7 +87,7 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
         d0[i] = s_d0
         divv[i] = -s_d0 / rho[i]
         if grad_h:
-            f[i] = 1.0 / (1.0 + h[i] * s_dwdh / (dim * rho[i]))  # seed eq. 15
+            f[i] = min(1.0 / (1.0 + h[i] * s_dwdh / (dim * rho[i])), f_max)  # seed eq. 15
             g_own[i] = s_own
 
 
@@ -179,16 +181,23 @@ def force_pass(
 
 def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
     """The continuity pass over the extended arrays; divv (and f with grad_h) to the ghosts."""
-    a = arrays
-    continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["rho"], a["h"], a["m"], nbr[0], nbr[1],
-                    a["d0"], a["divv"], a["f"], a["g_own"])  # fmt: skip
+    a = arrays  # "density" and "masses": rho and m, or 1 and the areas in curvilinear geometry
+    continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["density"], a["h"], a["masses"],
+                    nbr[0], nbr[1], a["d0"], a["divv"], a["f"], a["g_own"],
+                    a.get("f_max", math.inf))  # fmt: skip
     copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 
 def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) -> None:
     """The force pass over the extended arrays (f copied to the ghosts first), with the energy
-    rate built on arrays["drho"]; `coefficients` = (alpha, beta, g1, g2)."""
+    rate built on arrays["drho"]; `coefficients` = (alpha, beta, g1, g2). In curvilinear
+    geometry (arrays["curvature"] > 0) the area form of `methods/rings.py`."""
     a = arrays
+    if a["curvature"]:
+        from fvsph_cli.methods import rings
+
+        rings.forces(form, a["curvature"], dim, n_real, a, nbr, coefficients)
+        return
     copy_to_ghosts(a["f"], n_real, a["ghost_src"])
     force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
                a["cs"], a["f"], a["divv"], nbr[0], nbr[1], *coefficients, a["drho"], a["acc"],
@@ -305,6 +314,7 @@ def free_surface(dim: int, n_real: int, arrays: dict, nbr) -> None:
     """solver.free_surface = "normalised": after the rates (the energy rate keeps the plain
     sum, the exact partner of the momentum rate), the density rate at deficient particles."""
     a = arrays
-    normalised_divergence_pass(dim, n_real, a["x"], a["v"], a["rho"], a["h"], a["m"], nbr[0],
-                               nbr[1], a["divv_norm"], a["shepard"], a["moments"])  # fmt: skip
-    normalise_free_surface(n_real, a["rho"], a["divv_norm"], a["shepard"], a["drho"])
+    normalised_divergence_pass(dim, n_real, a["x"], a["v"], a["density"], a["h"], a["masses"],
+                               nbr[0], nbr[1], a["divv_norm"], a["shepard"],
+                               a["moments"])  # fmt: skip
+    normalise_free_surface(n_real, a["density"], a["divv_norm"], a["shepard"], a["drho"])

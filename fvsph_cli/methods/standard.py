@@ -10,6 +10,7 @@ from fvsph_cli.methods.base import ITERATION_NONE, Method
 
 class Standard(Method):
     name = "standard"
+    curvilinear = True  # the pair terms on eta, the hoop terms after (docs/axisymmetric.md)
 
     def rates(self, dim: int, n: int, arrays: dict, nbr) -> dict:
         pairs.fill_value(arrays["f"].shape[0], arrays["f"], 1.0)

@@ -20,6 +20,7 @@ from fvsph_cli.fields import FIELDS, Field, ghost_fields
 from fvsph_cli.geometry.domain import Geometry
 from fvsph_cli.methods import method_for
 from fvsph_cli.methods.pairs import free_surface
+from fvsph_cli.methods.rings import RING_F_MAX, curvilinear_terms, ring_areas
 from fvsph_cli.neighbors import (
     RADIX_BUCKETS,
     build_tree,
@@ -59,16 +60,19 @@ def gather_rows(perm, n, sources, block):
 
 
 @njit(cache=True, parallel=True)
-def scatter_rates(perm, n, dim, rho_s, h_s, acc_s, drho_s, du_s, mu_s, f_s, acc, drho, du, dh,
-                  mu_max, f):  # fmt: skip
-    """Rates back into state order; dh/dt from drho/dt (seed eq. 14)."""
+def scatter_rates(perm, n, dim, density_s, h_s, acc_s, drho_s, du_s, mu_s, f_s, rho_rate_s, acc,
+                  drho, du, dh, mu_max, f):  # fmt: skip
+    """Rates back into state order; dh/dt from the continuity sums' rate drho_s over what
+    they divide by (seed eq. 14: rho in Cartesian coordinates; 1 in curvilinear ones, where
+    h follows the area in the meridian plane); the density's own rate is rho_rate_s (drho_s
+    itself in Cartesian coordinates)."""
     for i in prange(n):
         dst = perm[i]
         for a in range(3):
             acc[dst, a] = acc_s[i, a]
-        drho[dst] = drho_s[i]
+        drho[dst] = rho_rate_s[i]
         du[dst] = du_s[i]
-        dh[dst] = -h_s[i] * drho_s[i] / (dim * rho_s[i])
+        dh[dst] = -h_s[i] * drho_s[i] / (dim * density_s[i])
         mu_max[dst] = mu_s[i]
         f[dst] = f_s[i]
 
@@ -116,6 +120,8 @@ class Evaluator:
         self.burn_params = params.burn
         self.dt = 0.0  # the step that led to the state being evaluated
         self.free_surface = params.solver.free_surface == "normalised"
+        self.curvature = self.geometry.curvature
+        self.revolution = self.geometry.revolution
         # the ghosted fields by rank: one Morton-ordered block each (reals, then ghosts)
         self.blocks = {r: ghost_fields(fields, r) for r in (0, 1, 2)}
         self.blocks = {r: fs for r, fs in self.blocks.items() if fs}
@@ -248,6 +254,20 @@ class Evaluator:
     def scatter(self, perm: np.ndarray, src: np.ndarray, dst: np.ndarray) -> None:
         scatter_scalar(perm, perm.shape[0], src, dst)
 
+    def _kernel_density(self, arrays: dict) -> None:
+        """What the continuity sums divide by and weight with (methods/pairs.py): the density
+        and the masses in Cartesian coordinates; 1 and each particle's area in the meridian
+        plane in curvilinear ones (methods/rings.py: the area form)."""
+        arrays["curvature"] = self.curvature
+        if not self.curvature:
+            arrays["density"], arrays["masses"] = arrays["rho"], arrays["m"]
+            return
+        n_all = arrays["rho"].shape[0]
+        area, unit = self.ws.get("area", n_all), self.ws.get("unit", n_all)
+        ring_areas(n_all, self.curvature, self.revolution, arrays["x"], arrays["rho"], arrays["m"],
+                   area, unit)  # fmt: skip
+        arrays.update(density=unit, masses=area, area=area, f_max=RING_F_MAX)
+
     def burn_and_eos(self, state: State) -> None:
         self.burn(state, self.burn_params, self.dt)
         state.update_eos()
@@ -258,14 +278,22 @@ class Evaluator:
         n = state.n
         self.dt = dt
         arrays, nbr, perm, prepared = self.method.prepare(self, state)
+        self._kernel_density(arrays)
         info = self.method.rates(self.dim, n, arrays, nbr)
         if self.free_surface:
             free_surface(self.dim, n, arrays, nbr)
         if prepared is not None:
             info = prepared
-        scatter_rates(perm, n, self.dim, arrays["rho"], arrays["h"], arrays["acc"], arrays["drho"],
-                      arrays["du"], arrays["mu_max"], arrays["f"], state.acc, state.drho, state.du,
-                      state.dh, state.mu_max, state.f)  # fmt: skip
+        rho_rate = arrays["drho"]
+        if self.curvature:
+            rho_rate = self.ws.get("drho_physical", n)
+            curvilinear_terms(n, self.curvature, arrays["x"], arrays["v"], arrays["rho"],
+                              arrays["p"], arrays["acc"], arrays["drho"], arrays["du"],
+                              rho_rate)  # fmt: skip
+        scatter_rates(perm, n, self.dim, arrays["density"], arrays["h"], arrays["acc"],
+                      arrays["drho"],
+                      arrays["du"], arrays["mu_max"], arrays["f"], rho_rate, state.acc,
+                      state.drho, state.du, state.dh, state.mu_max, state.f)  # fmt: skip
         for f in self.extra_rates:
             scatter_rows(perm, n, arrays[f.name].reshape(n, f.components), state.rows(f.name))
         info["mean_neighbours"] = nbr[1].shape[0] / max(n, 1)

@@ -104,7 +104,7 @@ def _del(raw: dict, path: str) -> dict:
 def test_sample_resolves_with_defaults():
     case = loads_case(SAMPLE)
     assert case["title"].startswith("1D TNT slab")
-    assert case["domain"] == {"dimension": 1, "symmetry": []}
+    assert case["domain"] == {"dimension": 1, "geometry": "cartesian", "symmetry": []}
     assert case["materials"]["TNT"]["A"] == 371.2e9
     body = case["bodies"][0]
     assert body["particles"] == 126

@@ -1,0 +1,125 @@
+"""Curvilinear pair terms (methods/rings.py): the axis in balance, energy and z-momentum
+conserved, the refusals, and the three geometries' runs against exact answers."""
+
+import json
+
+import numpy as np
+import pytest
+
+from fvsph_cli.analysis.compare import run_metrics
+from fvsph_cli.analysis.cutplane import charge_axis, section
+from fvsph_cli.analysis.runs import load_run
+from fvsph_cli.case import loads_case
+from fvsph_cli.case.errors import CaseError
+from fvsph_cli.simulate import prepare
+from fvsph_cli.solver.evaluate import Evaluator
+
+GAS_RZ = """
+[domain]
+dimension = 2
+geometry = "axisymmetric"
+[materials.gas]
+eos = "ideal_gas"
+gamma = 1.4
+[[bodies]]
+material = "gas"
+shape = { kind = "rectangle", lo = [0.0, 0.0], hi = [0.1, 0.1] }
+spacing = 0.005
+rho = 1.0
+p = 1e5
+[solver]
+method = "fvsph"
+t_end = 1e-5
+"""
+
+
+def _at_rest(overrides=()):
+    case = loads_case(GAS_RZ, list(overrides))
+    state = prepare(case)
+    Evaluator(case)(state)
+    return state
+
+
+@pytest.mark.parametrize("method", ["fvsph", "standard"])
+def test_uniform_gas_is_in_balance_up_to_the_axis(method):
+    """At uniform pressure the pressure sum balances the hoop term p/(rho r) on every ring
+    inside the body, the rings next to the axis included: the ghosts across the axis enter
+    with r < 0. With |r| there the first ring was pushed off the axis at 0.57 p/(rho dx)."""
+    state = _at_rest([f"solver.method={method}"])
+    scale = 1e5 / (1.0 * 0.005)  # p / (rho dx)
+    inside = (state.x[:, 0] < 0.06) & (np.abs(state.x[:, 1] - 0.05) < 0.02)
+    assert inside.sum() >= 12 * 8
+    # what is left is the lattice's first-order consistency error times p/(rho r): 5e-5 to
+    # 1.3e-2 of p/(rho dx) on the first ring, by method and h_factor (1.2 to 2.0)
+    assert np.abs(state.acc[inside]).max() < 2e-2 * scale
+    assert np.abs(state.drho[inside]).max() < 1e-12  # at rest
+
+
+def test_refusals_name_the_key(tmp_path):
+    cases = {
+        "domain.geometry": ["domain.geometry=spherical"],
+        "domain.symmetry.0": ['domain.symmetry=["x"]'],
+        "solver.method": ["solver.method=gradh"],
+        "solver.fvsph.form": ["solver.fvsph.form=literal"],
+    }
+    for path, overrides in cases.items():
+        with pytest.raises(CaseError) as err:
+            loads_case(GAS_RZ, overrides)
+        assert err.value.path == path, (path, str(err.value))
+    wall = GAS_RZ + "[[walls]]\npoint = [0.1, 0.0]\nnormal = [-1.0, 0.0]\n"
+    with pytest.raises(CaseError, match="normal to the axis") as err:
+        loads_case(wall, [])
+    assert err.value.path == "walls.0.normal"
+
+
+REDUCED_SEDOV = ["bodies.0.spacing=0.02", "solver.t_end=0.03", "output.every=0.03"]
+
+
+def test_reduced_sedov_in_rz(run_case_file):
+    """635 rings: the spherical blast's radius and the axis against the rest (docs/
+    axisymmetric.md: -2.4 %, 4.8 %; the full case -2.2 % and 6.7 %)."""
+    outdir, summary = run_case_file("sedov_rz.toml", REDUCED_SEDOV)
+    assert summary["status"] == "done"
+    metrics = run_metrics(outdir)
+    final = metrics["final"]
+    assert final["energy_total"] == 1.0  # the half above z = 0 holds half of it
+    assert abs(final["shock_radius_error"]) < 0.04, final  # measured -2.35 %
+    assert final["axis_vs_off_axis"] < 0.1, final  # measured 0.048
+    # energy to time-step error (measured -4.0e-4 at cfl 0.1): halving cfl divides it by 3.5
+    assert abs(summary["energy"]["relative_error"]) < 1e-3
+    _, half = run_case_file("sedov_rz.toml", REDUCED_SEDOV + ["solver.cfl=0.05"], tag="half")
+    ratio = summary["energy"]["relative_error"] / half["energy"]["relative_error"]
+    assert ratio > 3.0, ratio  # an error in the axis pairs' energy would not shrink with dt
+
+
+def test_sphere_detonates_outwards_at_d(run_case_file):
+    """The TNT sphere at 0.2 mm: the front on D t to within 2 spacings; the peak short of
+    p_CJ by the kernel's cut of the spherical Taylor wave's square-root slope (-22 % here,
+    -11 % at 0.05 mm: docs/axisymmetric.md)."""
+    outdir, summary = run_case_file("tnt_sphere_1d.toml", ["bodies.0.spacing=2e-4"])
+    assert summary["status"] == "done"
+    assert abs(summary["energy"]["relative_error"]) < 1e-4  # measured 3.9e-5
+    final = run_metrics(outdir)["final"]
+    assert abs(final["front_error_spacings"]) < 2.0, final  # measured 0.68
+    assert -0.3 < final["cj_jwl_error"]["pressure"] < -0.1, final
+
+
+def test_charge_in_rz_runs_and_conserves_energy(run_case_file):
+    overrides = ["solver.t_end=7.2e-6", "output.times=[7.2e-6]"]
+    outdir, summary = run_case_file("shaped_charge_rz.toml", overrides)
+    assert summary["status"] == "done"
+    assert abs(summary["energy"]["relative_error"]) < 1e-4
+    case, snaps = load_run(outdir)
+    snap = snaps[-1]
+    momentum_z = (snap["mass"] * snap["velocity"][:, 1]).sum()
+    scale = (snap["mass"] * np.abs(snap["velocity"][:, 1])).sum()
+    # the pairs across the axis take r with its sign (consistency up to the axis), which
+    # trades z-momentum conservation there: measured 3.5e-4 (fvsph; standard 4.7e-5)
+    assert abs(momentum_z) < 1e-3 * scale
+    assert json.loads(json.dumps(summary))["dimension"] == 2
+    # fvsph plot draws the meridian plane mirrored across the axis; the axis is r = 0
+    sec = section(snap, case, 1.96e-3)
+    assert sec["h"].shape[0] == 2 * snap["position"].shape[0]
+    assert np.allclose(np.sort(sec["h"]), -np.sort(sec["h"])[::-1])
+    origin, direction = charge_axis(case)
+    assert np.allclose(direction, [0.0, 1.0, 0.0]) and not origin.any()
