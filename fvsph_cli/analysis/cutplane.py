@@ -31,7 +31,8 @@ def section(snap: dict, case: dict, spacing: float, plane: str = "xz") -> dict:
 
     3D: the plane through the origin named by `plane` (xz: |y| < spacing, yz: |x| < spacing),
     charge axis z vertical; 2D: the whole plane, y vertical. A mirror plane of
-    domain.symmetry across the horizontal axis is unfolded so the section is whole.
+    domain.symmetry across the horizontal axis (and in r-z the axis r = 0) is unfolded so the
+    section is whole.
     """
     dim = case["domain"]["dimension"]
     x, v = snap["position"], snap["velocity"]
@@ -46,7 +47,8 @@ def section(snap: dict, case: dict, spacing: float, plane: str = "xz") -> dict:
     for name in FIELDS:
         if name in snap and name != "speed":
             out[name] = snap[name][keep]
-    if "xyz"[hz] in case["domain"]["symmetry"]:
+    rz = case["domain"].get("geometry", "cartesian") == "axisymmetric"
+    if "xyz"[hz] in case["domain"]["symmetry"] or rz:  # r-z: the meridian plane, both sides
         mirrored = {k: val.copy() for k, val in out.items()}
         mirrored["h"] = -mirrored["h"]
         mirrored["uh"] = -mirrored["uh"]
@@ -78,6 +80,8 @@ def plot_cut(
     spacing = min(float(b["spacing"]) for b in case["bodies"])
     chosen = pick_snapshots(snaps, times)
     names = ("x", "y", "z")
+    if case["domain"].get("geometry", "cartesian") == "axisymmetric":
+        names = ("r", "z", "")  # the meridian plane, mirrored across the axis
     if case["domain"]["dimension"] == 3:
         _, hz, vt = PLANES[plane]
     else:
@@ -127,15 +131,17 @@ def _unit(v: np.ndarray) -> np.ndarray | None:
 def charge_axis(case: dict) -> tuple[np.ndarray, np.ndarray] | None:
     """(a point, unit direction) of the charge's symmetry axis, or None where it has none.
 
-    Mirror planes first: in 2D one plane of domain.symmetry (x = 0: the axis is the line
-    x = 0, along y), in 3D two (x = 0 and y = 0: the z axis). Else the first detonator: a 3D
-    ring's axis, or the line from a point detonator (or 2D ring centre) through the centroid
-    of the explosive particles at t = 0. A plane or line detonator with no mirror plane to
-    name the axis leaves none (the lit face is no axis).
+    r-z first: the axis r = 0. Then mirror planes: in 2D one plane of domain.symmetry (x = 0:
+    the axis is the line x = 0, along y), in 3D two (x = 0 and y = 0: the z axis). Else the
+    first detonator: a 3D ring's axis, or the line from a point detonator (or 2D ring centre)
+    through the centroid of the explosive particles at t = 0. A plane or line detonator with no
+    mirror plane to name the axis leaves none (the lit face is no axis).
     """
     dim = case["domain"]["dimension"]
     sym = [AXES[a] for a in case["domain"]["symmetry"]]
     origin = np.zeros(3)
+    if case["domain"].get("geometry", "cartesian") == "axisymmetric":
+        return origin, np.array([0.0, 1.0, 0.0])  # r = 0, along z (the second coordinate)
     if len(sym) == dim - 1:
         direction = np.zeros(3)
         direction[next(k for k in range(dim) if k not in sym)] = 1.0

@@ -211,6 +211,14 @@ class SedovSetup:
     energy_total: float  # J, of the whole (unfolded) problem
     spacing: float  # m, initial particle spacing
     symmetry: tuple[str, ...]
+    dimension: int = 3  # of the case's coordinates (the blast's own is solution.dim)
+
+
+# the blast's symmetry in each curvilinear geometry: a blast on the axis of r-z is spherical
+BLAST_DIMENSION = {"axisymmetric": 3, "spherical": 3, "cylindrical": 2}
+AXIS_KERNELS = 2.0  # "near the axis": within two kernel supports (4 h) of it, in r-z
+AXIS_BAND = (0.5, 0.85)  # the shells (in units of R) where the axis is compared
+AXIS_BIN = 2.0  # their width, in initial spacings
 
 
 def sedov_setup(case: dict) -> SedovSetup:
@@ -231,20 +239,24 @@ def sedov_setup(case: dict) -> SedovSetup:
     if form is None or form[1] != 0.0:
         raise ValueError("Sedov analysis needs an ideal-gas material")
     dim = int(case["domain"]["dimension"])
+    geometry = case["domain"].get("geometry", "cartesian")
     symmetry = tuple(case["domain"]["symmetry"])
     centre = np.zeros(3)
     centre[:dim] = deposits[0]["position"]
+    if geometry != "cartesian" and centre[0] != 0.0:
+        raise ValueError(f"in {geometry} geometry the deposit must lie on the axis (r = 0)")
     for axis in symmetry:
         if centre["xyz".index(axis)] != 0.0:
             raise ValueError(f"the deposit must lie on the symmetry plane {axis} = 0")
     energy = float(deposits[0]["energy"]) * 2 ** len(symmetry)
     spacing = float(min(b["spacing"] for b in case["bodies"]))
     return SedovSetup(
-        SedovSolution(float(mat["gamma"]), dim, rhos.pop(), energy),
+        SedovSolution(float(mat["gamma"]), BLAST_DIMENSION.get(geometry, dim), rhos.pop(), energy),
         centre,
         energy,
         spacing,
         symmetry,
+        dim,
     )
 
 
@@ -345,8 +357,8 @@ def sedov_metrics(snapshot: dict, case: dict, bin_width: float | None = None) ->
     if t <= 0.0:
         raise ValueError("Sedov metrics need a snapshot at t > 0")
     dim = sol.dim
-    x = snapshot["position"][:, :dim] - setup.centre[:dim]
-    r = np.sqrt((x**2).sum(axis=1))
+    x = snapshot["position"][:, : setup.dimension] - setup.centre[: setup.dimension]
+    r = np.sqrt((x**2).sum(axis=1))  # the blast's radius (r-z: from the axis point)
     width = bin_width or 0.5 * setup.spacing
     r_exact = float(sol.shock_radius(t))
     edges, mean, count = shell_profile(r, snapshot["density"], width, 1.25 * r_exact)
@@ -377,7 +389,9 @@ def sedov_metrics(snapshot: dict, case: dict, bin_width: float | None = None) ->
         "n_particles": int(r.shape[0]),
         "n_in_profile": int(count.sum()),
     }
-    if dim == 3:
+    if setup.dimension == 2 and dim == 3:  # r-z: the particles within 4 h of the axis
+        out.update(_axis_profile(snapshot, setup, r, r_exact))
+    if dim == 3 and setup.dimension == 3:
         shell = np.abs(r - est["peak"]) < 2.0 * width
         h = float(np.median(snapshot["smoothing_length"][shell]))
         smooth = smoothed_density(sol, centres, t, h)
@@ -391,3 +405,41 @@ def sedov_metrics(snapshot: dict, case: dict, bin_width: float | None = None) ->
         )
     out["l1_density_relative"] = out["l1_density"] / sol.rho0
     return out
+
+
+def _axis_profile(snapshot: dict, setup: SedovSetup, r: np.ndarray, r_exact: float) -> dict:
+    """A blast in r-z against its axis. The particles within AXIS_KERNELS supports (2 h
+    each) of the axis, binned by the blast's radius r, against those seen from the centre at
+    20-70 degrees from the axis (`off_axis`: the same scheme away from the axis and from the
+    plane z = 0, both of which are lattice rows) and against the exact shell mean, over the
+    shells (AXIS_BIN spacings wide) between AXIS_BAND[0] R and AXIS_BAND[1] R (behind the
+    shock, where the profile is resolved and not vanishing): the mass-weighted mean relative
+    deviation of each, sum |a - b| V / sum b V (a spike or hole on the axis shows in both;
+    against the exact profile it holds the kernel's smoothing too), and the largest of axis
+    against off-axis."""
+    sol = setup.solution
+    x, rho = snapshot["position"], snapshot["density"]
+    near = x[:, 0] < AXIS_KERNELS * 2.0 * snapshot["smoothing_length"]
+    angle = np.degrees(np.arctan2(x[:, 0], np.abs(x[:, 1] - setup.centre[1])))
+    off = (angle > 20.0) & (angle < 70.0)
+    width = AXIS_BIN * setup.spacing  # a few axis particles per shell at least
+    edges, axis_mean, _ = shell_profile(r[near], rho[near], width, 1.25 * r_exact)
+    _, off_mean, _ = shell_profile(r[off], rho[off], width, 1.25 * r_exact)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    exact = sol.shell_mean_density(edges, float(snapshot["time"]))
+    band = (centres > AXIS_BAND[0] * r_exact) & (centres < AXIS_BAND[1] * r_exact)
+    band &= np.isfinite(axis_mean) & np.isfinite(off_mean)
+    if not band.any():
+        return {}
+    volume = (edges[1:] ** 3 - edges[:-1] ** 3)[band]
+
+    def l1(a: np.ndarray, b: np.ndarray) -> float:  # sum |a - b| V / sum b V over the band
+        return float((np.abs(a[band] - b[band]) * volume).sum() / (b[band] * volume).sum())
+
+    return {
+        "axis_particles": int(near.sum()),
+        "axis_vs_off_axis": l1(axis_mean, off_mean),
+        "axis_vs_off_axis_max": float(np.max(np.abs(axis_mean[band] / off_mean[band] - 1.0))),
+        "axis_vs_exact": l1(axis_mean, exact),
+        "off_axis_vs_exact": l1(off_mean, exact),
+    }
