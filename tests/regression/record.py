@@ -61,7 +61,15 @@ REDUCED = {
     # ignition and growth (issue 14); recorded when added
     "compb_ig_slab_1d.toml": ["bodies.0.spacing=4e-4"],
     "compb_ig_impact_1d.toml": ["bodies.0.spacing=4e-4"],
+    # curvilinear geometry (issue 15); recorded when added, with CURVILINEAR_METHODS only
+    "sedov_rz.toml": ["bodies.0.spacing=0.025"],
+    "shaped_charge_rz.toml": ["bodies.0.spacing=4e-3"],
+    "tnt_sphere_1d.toml": ["bodies.0.spacing=4e-4"],
 }
+# the cases in r-z or 1D curvilinear geometry, and the methods that run there (the others are
+# refused: docs/axisymmetric.md)
+CURVILINEAR = ("sedov_rz.toml", "shaped_charge_rz.toml", "tnt_sphere_1d.toml")
+CURVILINEAR_METHODS = ("standard", "fvsph")
 
 
 def run_final(case_name: str, overrides: list[str], outdir: Path) -> tuple[dict, dict]:
@@ -89,6 +97,8 @@ def runs(full: bool):
     for case_name, reduced in REDUCED.items():
         for method, overrides in METHODS.items():
             if full and method not in FULL_METHODS:
+                continue
+            if case_name in CURVILINEAR and method not in CURVILINEAR_METHODS:
                 continue
             extra = [] if full else reduced
             yield f"{Path(case_name).stem}/{method}", case_name, [*extra, *overrides]

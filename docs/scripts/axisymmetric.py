@@ -1,0 +1,163 @@
+"""Curvilinear geometry (domain.geometry), measured: docs/axisymmetric.md's tables.
+
+    python docs/scripts/axisymmetric.py          # writes docs/data/axisymmetric_*.csv
+    python docs/scripts/axisymmetric.py tables   # the markdown tables of docs/axisymmetric.md
+
+1. The paper's charge in r-z (cases/shaped_charge_rz.toml) at 1.96, 0.98 and 0.49 mm for
+   standard and fvsph: the maxima over the charge and on its axis at 14.4 and 21.6 us
+   (analysis/cutplane.py's charge_maxima, as docs/shaped-charge.md's 3D table), wall time.
+2. The Sedov blast in r-z (cases/sedov_rz.toml) at four spacings, both lattices: the shock
+   radius, the axis against the off-axis particles (analysis/sedov.py), energy.
+3. The TNT sphere in 1D spherical (cases/tnt_sphere_1d.toml) at four spacings: the front
+   against D t, the peak against p_CJ, energy.
+About 8 minutes on 2 cores.
+"""
+
+import csv
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from click.testing import CliRunner
+
+from fvsph_cli.analysis.compare import charge_metrics, run_metrics
+from fvsph_cli.analysis.runs import load_run
+from fvsph_cli.cli import main as fvsph
+
+ROOT = Path(__file__).resolve().parents[2]
+CASES = ROOT / "cases"
+OUT = ROOT / "docs" / "data"
+CHARGE_SPACINGS = (1.96e-3, 0.98e-3, 0.49e-3)
+SEDOV_SPACINGS = (0.02, 0.01, 0.0075, 0.005)
+SPHERE_SPACINGS = (2e-4, 1e-4, 5e-5, 2.5e-5)
+TIMES = (14.4e-6, 21.6e-6)
+
+
+def _run(case: Path, outdir: Path, overrides: list[str]) -> tuple[dict, float]:
+    args = ["run", str(case), "-o", str(outdir), "--quiet"]
+    for item in overrides:
+        args += ["--set", item]
+    start = time.perf_counter()
+    CliRunner().invoke(fvsph, args, catch_exceptions=False)
+    wall = time.perf_counter() - start
+    return json.loads((outdir / "summary.json").read_text()), wall
+
+
+def charge_rows(tmp: Path) -> list[dict]:
+    rows = []
+    for spacing in CHARGE_SPACINGS:
+        for method in ("standard", "fvsph"):
+            out = tmp / f"charge_{method}_{spacing:g}"
+            overrides = [f"solver.method={method}", f"bodies.0.spacing={spacing}",
+                         "output.times=[14.4e-6, 21.6e-6]", 'output.formats=["hdf5"]']  # fmt: skip
+            summary, wall = _run(CASES / "shaped_charge_rz.toml", out, overrides)
+            case, snaps = load_run(out)
+            for snap in snaps:
+                if not any(abs(snap["time"] - t) < 1e-9 for t in TIMES):
+                    continue
+                m = charge_metrics(snap, case)
+                rows.append(dict(method=method, spacing_mm=spacing * 1e3,
+                                 particles=summary["n_particles"], t_us=snap["time"] * 1e6,
+                                 max_density=m["max_density"], max_speed=m["max_speed"],
+                                 max_pressure_gpa=m["max_pressure"] / 1e9,
+                                 axis_density=m["axis_max_density"],
+                                 axis_speed=m["axis_max_speed"],
+                                 axis_pressure_gpa=m["axis_max_pressure"] / 1e9,
+                                 fastest_r_mm=m["fastest_radius"] * 1e3,
+                                 status=summary["status"], t_final_us=summary["t_final"] * 1e6,
+                                 energy_error=summary["energy"]["relative_error"],
+                                 wall_s=wall))  # fmt: skip
+            if summary["status"] != "done":
+                rows.append(dict(method=method, spacing_mm=spacing * 1e3,
+                                 particles=summary["n_particles"], status=summary["status"],
+                                 t_final_us=summary["t_final"] * 1e6, wall_s=wall))  # fmt: skip
+    return rows
+
+
+def sedov_rows(tmp: Path) -> list[dict]:
+    rows = []
+    for lattice in ("hcp", "cubic"):
+        for spacing in SEDOV_SPACINGS:
+            out = tmp / f"sedov_{lattice}_{spacing:g}"
+            overrides = [f"bodies.0.lattice={lattice}", f"bodies.0.spacing={spacing}"]
+            summary, wall = _run(CASES / "sedov_rz.toml", out, overrides)
+            m = run_metrics(out)["final"]
+            rows.append(dict(lattice=lattice, spacing=spacing, rings=summary["n_particles"],
+                             shock_radius_error=m["shock_radius_error"],
+                             shock_radius_outer_error=m["shock_radius_outer_error"],
+                             peak_density=m["peak_density"], l1_density=m["l1_density"],
+                             axis_vs_off_axis=m["axis_vs_off_axis"],
+                             axis_vs_off_axis_max=m["axis_vs_off_axis_max"],
+                             axis_vs_exact=m["axis_vs_exact"],
+                             off_axis_vs_exact=m["off_axis_vs_exact"],
+                             energy_error=summary["energy"]["relative_error"],
+                             wall_s=wall))  # fmt: skip
+    return rows
+
+
+def sphere_rows(tmp: Path) -> list[dict]:
+    rows = []
+    for geometry in ("spherical", "cylindrical"):
+        for spacing in SPHERE_SPACINGS if geometry == "spherical" else SPHERE_SPACINGS[:2]:
+            out = tmp / f"sphere_{geometry}_{spacing:g}"
+            overrides = [f"domain.geometry={geometry}", f"bodies.0.spacing={spacing}"]
+            summary, wall = _run(CASES / "tnt_sphere_1d.toml", out, overrides)
+            metrics = run_metrics(out)
+            m = metrics["final"]
+            rows.append(dict(geometry=geometry, spacing_mm=spacing * 1e3,
+                             shells=summary["n_particles"],
+                             front_travel_spacings=m["front_travel"] / spacing,
+                             front_error_spacings=m["front_error_spacings"],
+                             peak_pressure_gpa=m["peak_pressure"] / 1e9,
+                             peak_vs_jwl_cj=m["cj_jwl_error"]["pressure"],
+                             energy_error=summary["energy"]["relative_error"],
+                             wall_s=wall))  # fmt: skip
+    return rows
+
+
+def _write(name: str, rows: list[dict]) -> None:
+    keys = list(dict.fromkeys(k for row in rows for k in row))
+    with open(OUT / f"axisymmetric_{name}.csv", "w", newline="") as fh:
+        writer = csv.DictWriter(fh, keys)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def _cell(value) -> str:
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        return value or ""
+    if abs(value) >= 100:
+        return f"{value:.0f}"
+    return f"{value:.3g}"
+
+
+def tables() -> None:
+    for name in ("charge", "sedov", "sphere"):
+        with open(OUT / f"axisymmetric_{name}.csv") as fh:
+            rows = list(csv.DictReader(fh))
+        keys = list(rows[0])
+        print(f"\n{name}\n\n| " + " | ".join(keys) + " |")
+        print("|" + "---|" * len(keys))
+        for row in rows:
+            print("| " + " | ".join(_cell(row.get(k, "")) for k in keys) + " |")
+
+
+def main() -> None:
+    if sys.argv[1:] == ["tables"]:
+        tables()
+        return
+    OUT.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        _write("sphere", sphere_rows(tmp))
+        _write("charge", charge_rows(tmp))
+        _write("sedov", sedov_rows(tmp))
+    tables()
+
+
+if __name__ == "__main__":
+    main()
