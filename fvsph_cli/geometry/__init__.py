@@ -66,6 +66,9 @@ def fill_body(body: Mapping, geometry: Geometry | int, symmetry: Sequence[str] =
     shape = body["shape"]
     spacing = float(body["spacing"])
     axes = [AXES[s] for s in symmetry]
+    if geometry.curvature and shape["kind"] == "segment":
+        # fill from the centre out, so the first shell sits half a spacing from it
+        shape = {**shape, "x0": max(float(shape["x0"]), 0.0)}
     if shape["kind"] == "segment":
         pts = segment_lattice(shape, spacing)
         # the lattice fits the segment exactly: recover the spacing actually used
@@ -73,9 +76,11 @@ def fill_body(body: Mapping, geometry: Geometry | int, symmetry: Sequence[str] =
         pts = _keep(body, pts, axes)
     else:
         lo, hi = bounds(shape, dim)
+        if geometry.curvature:  # the lattice from the axis out: no ring nearer it than it
+            lo[0] = max(float(lo[0]), 0.0)
         kind = body.get("lattice", "cubic")
         chunks = [_keep(body, c, axes) for c in lattice.points(kind, lo, hi, spacing)]
         pts = np.concatenate(chunks) if chunks else np.zeros((0, 3))
     volume = net_volume(body, dim, symmetry, geometry.curvature)
-    volumes = geometry.particle_volumes(pts, volume, spacing)
+    volumes = geometry.particle_volumes(pts, volume)
     return Filled(pts, spacing, volumes)

@@ -143,27 +143,20 @@ class Geometry:
             out[:, k] = (points - np.asarray(point)) @ np.asarray(normal)
         return out
 
-    def particle_volumes(
-        self, points: np.ndarray, net_volume: float, spacing: float = 0.0
-    ) -> np.ndarray:
+    def particle_volumes(self, points: np.ndarray, net_volume: float) -> np.ndarray:
         """The volume each particle of a body stands for; they sum to the body's net volume
         (of revolution in curvilinear coordinates). Cartesian: equal shares. Curvilinear: in
-        proportion to the revolved volume of each particle's cell, A_1 r dA for a ring (exact
-        for a rectangular cell, by Pappus) and the shell between r -/+ spacing / 2 in 1D; the
-        scaling to the net volume corrects the cells a curved or slanted boundary cuts."""
+        proportion to A_k r^k times the cell (2 pi r dA for a ring: exact for a rectangular
+        cell, by Pappus), so that each one's area m / (A_k r^k rho) is its cell's, which the
+        area form's sums need (methods/rings.py; exact 1D shells, 4/3 pi ((r + dr/2)^3 -
+        (r - dr/2)^3), gave the first shell 1.33 cells and pushed it at 0.3-0.5 p/(rho dr)
+        at rest); the scaling to the net volume corrects the cells a boundary cuts."""
         n = points.shape[0]
         if not n:
             return np.zeros(0)
         if not self.curvature:
             return np.full(n, net_volume / n)
-        r = points[:, 0]
-        k = self.curvature
-        if self.dimension == 1 and spacing > 0.0:
-            outer = r + 0.5 * spacing
-            inner = np.maximum(r - 0.5 * spacing, 0.0)
-            weight = (outer ** (k + 1) - inner ** (k + 1)) / (k + 1)
-        else:
-            weight = r**k
+        weight = points[:, 0] ** self.curvature
         return net_volume * weight / weight.sum()
 
 

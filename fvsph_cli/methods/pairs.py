@@ -62,8 +62,8 @@ def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
 def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
                     f_max):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
-    f_i (eq. 15; at most f_max) and the own-h continuity sum g_own_i = sum_j m_j v_ij . grad
-    W(r_ij, h_i)."""
+    f_i (eq. 15; at most f_max where f_max > 0) and the own-h continuity sum
+    g_own_i = sum_j m_j v_ij . grad W(r_ij, h_i)."""
     for i in prange(n_real):
         s_d0 = 0.0
         s_dwdh = m[i] * kernel_dwdh(0.0, h[i], dim)  # self term j = i: dW(0, h)/dh != 0
@@ -87,7 +87,12 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
         d0[i] = s_d0
         divv[i] = -s_d0 / rho[i]
         if grad_h:
-            f[i] = min(1.0 / (1.0 + h[i] * s_dwdh / (dim * rho[i])), f_max)  # seed eq. 15
+            denominator = 1.0 + h[i] * s_dwdh / (dim * rho[i])  # seed eq. 15: f = 1 / it
+            if f_max > 0.0 and denominator * f_max < 1.0:
+                # below 1 / f_max, or past the pole to negative: too sparse a sum for it
+                f[i] = f_max
+            else:
+                f[i] = 1.0 / denominator
             g_own[i] = s_own
 
 
@@ -184,7 +189,7 @@ def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
     a = arrays  # "density" and "masses": rho and m, or 1 and the areas in curvilinear geometry
     continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["density"], a["h"], a["masses"],
                     nbr[0], nbr[1], a["d0"], a["divv"], a["f"], a["g_own"],
-                    a.get("f_max", math.inf))  # fmt: skip
+                    a.get("f_max", 0.0))  # fmt: skip
     copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 

@@ -44,8 +44,9 @@ from fvsph_cli.methods.pairs import MEAN_H, viscosity_pi
 # fvsph's grad-h factor f = 1 / (1 + h/(d S) dS/dh) (S the area sum) is bounded by this in
 # curvilinear geometry: at a ring expanding into vacuum (the charge's outer top corner, at 1 %
 # of rho0) dS/dh tends to -d S / h and f grew 2 -> 5 -> without bound in a few steps (the
-# r-z charge failed at 20.4 us at 1.96 mm). f > 2 means a neighbourhood too sparse for the
-# correction; the bound keeps the rates exact partners (energy as before).
+# r-z charge failed at 20.4 us at 1.96 mm); a denominator past its pole gave f = -126 and a
+# negative h in the predicted state. f > 2 or f < 0 means a neighbourhood too sparse for the
+# correction: f is then 2; the rates stay exact partners (energy as before).
 RING_F_MAX = 2.0
 
 
@@ -136,9 +137,9 @@ def ring_force_pass(
             ay -= coef * dx1
             az -= coef * dx2
             if rk_j < 0.0:
-                # across the axis: this pair and its mirror change the total energy by twice
-                # a_j (|other| v_i - own v_g) . x_ig / (r r_i^k rho_i) per unit mass of i (the
-                # same from either side): each takes half back
+                # across the axis (other < 0 here): this pair and its mirror change the total
+                # energy by twice a_j (-other v_i - own v_g) . x_ig / (r r_i^k rho_i) per unit
+                # mass of i (the same from either side): each takes half back
                 vi_dx = v[i, 0] * dx0 + v[i, 1] * dx1 + v[i, 2] * dx2
                 axis_work -= area[j] * inv * (-other * vi_dx - own * (vi_dx - vr)) / rr
             visc_work += 0.5 * area[j] * visc * vr / rr

@@ -63,13 +63,17 @@ def test_charge_with_cavity_holds_rho0_times_its_volume_of_revolution():
     assert np.ptp(per_radius) <= 1e-12 * per_radius.mean()
 
 
-def test_sphere_shells_are_exact_shell_volumes():
+def test_shells_carry_r_squared_and_sum_to_the_sphere():
+    """In proportion to r^2 (the area form needs each shell's area m / (4 pi r^2 rho) to be
+    its cell), scaled to the sphere's exact volume; a segment from below the centre is filled
+    from the centre out (the first shell half a spacing from it)."""
     geometry = Geometry(1, coordinates="spherical")
-    body = {"shape": {"kind": "segment", "x0": 0.0, "x1": 0.05}, "spacing": 0.01}
+    body = {"shape": {"kind": "segment", "x0": -0.0125, "x1": 0.05}, "spacing": 0.01}
     filled = fill_body(body, geometry)
-    edges = np.linspace(0.0, 0.05, 6)
-    shells = 4 / 3 * math.pi * (edges[1:] ** 3 - edges[:-1] ** 3)
-    np.testing.assert_allclose(filled.volumes, shells, rtol=1e-12)
+    np.testing.assert_allclose(filled.points[:, 0], [0.005, 0.015, 0.025, 0.035, 0.045])
+    assert filled.volumes.sum() == pytest.approx(4 / 3 * math.pi * 0.05**3, rel=1e-12)
+    per_r2 = filled.volumes / filled.points[:, 0] ** 2
+    assert np.ptp(per_r2) <= 1e-12 * per_r2.mean()
 
 
 def test_geometry_refuses_what_it_cannot_mean():

@@ -55,6 +55,40 @@ def test_uniform_gas_is_in_balance_up_to_the_axis(method):
     assert np.abs(state.drho[inside]).max() < 1e-12  # at rest
 
 
+GAS_1D = """
+[domain]
+dimension = 1
+geometry = "spherical"
+[materials.gas]
+eos = "ideal_gas"
+gamma = 1.4
+[[bodies]]
+material = "gas"
+shape = { kind = "segment", x0 = 0.0, x1 = 0.1 }
+spacing = 0.005
+rho = 1.0
+p = 1e5
+[solver]
+t_end = 1e-5
+"""
+
+
+@pytest.mark.parametrize("geometry", ["spherical", "cylindrical"])
+@pytest.mark.parametrize(("method", "bound"), [("fvsph", 0.03), ("standard", 0.1)])
+def test_uniform_gas_is_in_balance_at_the_centre_in_1d(geometry, method, bound):
+    """The first shells at rest, uniform pressure, h_factor 1.2-2.0: measured at most 1.9e-2
+    (fvsph) and 9.2e-2 (standard, h_factor 1.2) of p/(rho dr). Exact shell volumes as masses
+    gave the first spherical shell 1.33 cells of area and pushed it at 0.31-0.48."""
+    for h_factor in (1.2, 1.5, 2.0):
+        overrides = [f"domain.geometry={geometry}", f"solver.method={method}",
+                     f"solver.h_factor={h_factor}"]  # fmt: skip
+        case = loads_case(GAS_1D, overrides)
+        state = prepare(case)
+        Evaluator(case)(state)
+        first = state.x[:, 0] < 0.025
+        assert np.abs(state.acc[first, 0]).max() < bound * 1e5 / 0.005, h_factor
+
+
 def test_refusals_name_the_key(tmp_path):
     cases = {
         "domain.geometry": ["domain.geometry=spherical"],
@@ -76,8 +110,9 @@ REDUCED_SEDOV = ["bodies.0.spacing=0.02", "solver.t_end=0.03", "output.every=0.0
 
 
 def test_reduced_sedov_in_rz(run_case_file):
-    """635 rings: the spherical blast's radius and the axis against the rest (docs/
-    axisymmetric.md: -2.4 %, 4.8 %; the full case -2.2 % and 6.7 %)."""
+    """635 rings to t = 0.03 s: the spherical blast's radius and the axis against the rest
+    (measured -2.35 % and 4.8 % here; the case to 0.05 s: -2.2 % and 6.7 %, docs/
+    axisymmetric.md)."""
     outdir, summary = run_case_file("sedov_rz.toml", REDUCED_SEDOV)
     assert summary["status"] == "done"
     metrics = run_metrics(outdir)
@@ -85,7 +120,7 @@ def test_reduced_sedov_in_rz(run_case_file):
     assert final["energy_total"] == 1.0  # the half above z = 0 holds half of it
     assert abs(final["shock_radius_error"]) < 0.04, final  # measured -2.35 %
     assert final["axis_vs_off_axis"] < 0.1, final  # measured 0.048
-    # energy to time-step error (measured -4.0e-4 at cfl 0.1): halving cfl divides it by 3.5
+    # energy to time-step error (measured -4.0e-4 at cfl 0.1): halving cfl divides it by 3.6
     assert abs(summary["energy"]["relative_error"]) < 1e-3
     _, half = run_case_file("sedov_rz.toml", REDUCED_SEDOV + ["solver.cfl=0.05"], tag="half")
     ratio = summary["energy"]["relative_error"] / half["energy"]["relative_error"]
@@ -100,7 +135,7 @@ def test_sphere_detonates_outwards_at_d(run_case_file):
     assert summary["status"] == "done"
     assert abs(summary["energy"]["relative_error"]) < 1e-4  # measured 3.9e-5
     final = run_metrics(outdir)["final"]
-    assert abs(final["front_error_spacings"]) < 2.0, final  # measured 0.68
+    assert abs(final["front_error_spacings"]) < 2.0, final  # measured -0.47
     assert -0.3 < final["cj_jwl_error"]["pressure"] < -0.1, final
 
 
