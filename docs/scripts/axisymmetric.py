@@ -10,7 +10,7 @@
    radius, the axis against the off-axis particles (analysis/sedov.py), energy.
 3. The TNT sphere in 1D spherical (cases/tnt_sphere_1d.toml) at four spacings: the front
    against D t, the peak against p_CJ, energy.
-About 8 minutes on 2 cores.
+About 10 minutes on 2 cores.
 """
 
 import csv
@@ -31,7 +31,7 @@ CASES = ROOT / "cases"
 OUT = ROOT / "docs" / "data"
 CHARGE_SPACINGS = (1.96e-3, 0.98e-3, 0.49e-3)
 SEDOV_SPACINGS = (0.02, 0.01, 0.0075, 0.005)
-SPHERE_SPACINGS = (2e-4, 1e-4, 5e-5, 2.5e-5)
+SPHERE_SPACINGS = (2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5)
 TIMES = (14.4e-6, 21.6e-6)
 
 
