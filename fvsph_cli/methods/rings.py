@@ -39,7 +39,7 @@ import math
 from numba import njit, prange
 
 from fvsph_cli.kernels import kernel_dwdr
-from fvsph_cli.methods.pairs import MEAN_H, viscosity_pi
+from fvsph_cli.methods.pairs import MEAN_H, copy_to_ghosts, viscosity_pi
 
 # fvsph's grad-h factor f = 1 / (1 + h/(d S) dS/dh) (S the area sum) is bounded by this in
 # curvilinear geometry: at a ring expanding into vacuum (the charge's outer top corner, at 1 %
@@ -169,8 +169,6 @@ def curvilinear_terms(n_real, curvature, x, v, rho, p, acc, drho, du, drho_physi
 
 def forces(form: int, curvature: int, dim: int, n_real: int, arrays: dict, nbr, coefficients):
     """The area-form force pass over the extended arrays (f to the ghosts first)."""
-    from fvsph_cli.methods.pairs import copy_to_ghosts
-
     a = arrays
     copy_to_ghosts(a["f"], n_real, a["ghost_src"])
     ring_force_pass(form, curvature, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"],

@@ -254,7 +254,7 @@ class Evaluator:
     def scatter(self, perm: np.ndarray, src: np.ndarray, dst: np.ndarray) -> None:
         scatter_scalar(perm, perm.shape[0], src, dst)
 
-    def _kernel_density(self, arrays: dict) -> None:
+    def _continuity_weights(self, arrays: dict) -> None:
         """What the continuity sums divide by and weight with (methods/pairs.py): the density
         and the masses in Cartesian coordinates; 1 and each particle's area in the meridian
         plane in curvilinear ones (methods/rings.py: the area form)."""
@@ -278,7 +278,7 @@ class Evaluator:
         n = state.n
         self.dt = dt
         arrays, nbr, perm, prepared = self.method.prepare(self, state)
-        self._kernel_density(arrays)
+        self._continuity_weights(arrays)
         info = self.method.rates(self.dim, n, arrays, nbr)
         if self.free_surface:
             free_surface(self.dim, n, arrays, nbr)

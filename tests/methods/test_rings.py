@@ -1,8 +1,6 @@
 """Curvilinear pair terms (methods/rings.py): the axis in balance, energy and z-momentum
 conserved, the refusals, and the three geometries' runs against exact answers."""
 
-import json
-
 import numpy as np
 import pytest
 
@@ -151,7 +149,7 @@ def test_charge_in_rz_runs_and_conserves_energy(run_case_file):
     # the pairs across the axis take r with its sign (consistency up to the axis), which
     # trades z-momentum conservation there: measured 3.5e-4 (fvsph; standard 4.7e-5)
     assert abs(momentum_z) < 1e-3 * scale
-    assert json.loads(json.dumps(summary))["dimension"] == 2
+    assert summary["dimension"] == 2
     # fvsph plot draws the meridian plane mirrored across the axis; the axis is r = 0
     sec = section(snap, case, 1.96e-3)
     assert sec["h"].shape[0] == 2 * snap["position"].shape[0]
