@@ -203,15 +203,17 @@ def tube_table(rows: list[dict]) -> str:
 
 def blast_table(rows: list[dict]) -> str:
     lines = [
-        "| run | method | N | t | R exact | R (density peak) | error | peak rho / exact | L1 rho |",
-        "|" + "---|" * 9,
+        "| run | method | N | t | R exact | R (density peak) | error | shell position "
+        "| peak rho / exact | L1 rho |",
+        "|" + "---|" * 10,
     ]
     for r in rows:
         f = r["final"]
+        shell = f.get("shell_position_error")
         lines.append(
             f"| {r['run']} | {r['method']} | {r['n_particles']} | {f['time']:.3g} "
             f"| {f['shock_radius_exact']:.4f} | {f['shock_radius']:.4f} "
-            f"| {_pct(f['shock_radius_error'])} "
+            f"| {_pct(f['shock_radius_error'])} | {'-' if shell is None else _pct(shell)} "
             f"| {f['peak_density']:.3g} / {f['peak_density_exact']:.3g} | {f['l1_density']:.4f} |"
         )
     return "\n".join(lines)
@@ -305,7 +307,11 @@ def compare_text(rows: list[dict]) -> str:
         parts.append(charge_table(charges))
         parts.append(explosive_table(charges))
     if blasts:
-        parts.append("Sedov blast: shock radius against R = xi0 (E t^2 / rho0)^(1/5).")
+        parts.append(
+            "Sedov blast: shock radius against R = xi0 (E t^2 / rho0)^(1/(d+2)) (d = 3 for a "
+            "sphere, 2 for a line); the shell: where the gas the shock swept last (from 0.8-0.98 "
+            "R) is against where the exact flow carries it."
+        )
         parts.append(blast_table(blasts))
     nones = [r for r in rows if r["kind"] == "none"]
     if nones:

@@ -189,6 +189,24 @@ class SedovSolution:
             e = np.where(rho > 0.0, p / ((self.gamma - 1.0) * rho), np.inf)
         return {"rho": rho, "u": vel, "p": p, "e": e}
 
+    def lagrangian_radius(self, r0, t: float, samples: int = 20001) -> np.ndarray:
+        """Where the exact flow has carried the gas that sat at radius r0 at t = 0 (m): the
+        radius r at which the mass inside equals the ambient mass inside r0, rho0 V(r0)
+        (mass coordinate; r0 itself beyond the shock). The density profile integrated on a
+        grid in lam and normalised to its exact total (rho0 V(R) inside the shock)."""
+        r0 = np.atleast_1d(np.asarray(r0, dtype=float))
+        big_r = float(self.shock_radius(t))
+        lam = np.linspace(0.0, 1.0, samples)
+        g = np.zeros(samples)
+        g[1:] = np.exp(self._state(lam[1:])[1])
+        density = g * lam ** (self.dim - 1)
+        mass = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]))])
+        mass /= mass[-1]  # (lam0)^dim of the gas now at lam
+        inside = r0 < big_r
+        out = r0.copy()
+        out[inside] = big_r * np.interp((r0[inside] / big_r) ** self.dim, mass, lam)
+        return out
+
     def shell_mean_density(self, edges: np.ndarray, t: float, samples: int = 64) -> np.ndarray:
         """Volume-weighted mean of the exact density over each shell [edges[k], edges[k+1])."""
         edges = np.asarray(edges, dtype=float)
@@ -219,6 +237,9 @@ BLAST_DIMENSION = {"axisymmetric": 3, "spherical": 3, "cylindrical": 2}
 AXIS_KERNELS = 2.0  # "near the axis": within two kernel supports (4 h) of it, in r-z
 AXIS_BAND = (0.5, 0.85)  # the shells (in units of R) where the axis is compared
 AXIS_BIN = 2.0  # their width, in initial spacings
+# the gas the shock swept last (initial radius 0.8-0.98 R): the dense shell, 0.94-0.995 R now
+SHELL_BAND = (0.8, 0.98)
+SECTOR_DEGREES = 15.0  # r-z: the shell's position by sectors of this angle from the axis
 
 
 def sedov_setup(case: dict) -> SedovSetup:
@@ -389,6 +410,8 @@ def sedov_metrics(snapshot: dict, case: dict, bin_width: float | None = None) ->
         "n_particles": int(r.shape[0]),
         "n_in_profile": int(count.sum()),
     }
+    if "id" in snapshot:
+        out.update(_positions(snapshot, case, setup, r, t))
     if setup.dimension == 2 and dim == 3:  # r-z: the particles within 4 h of the axis
         out.update(_axis_profile(snapshot, setup, r, r_exact))
     if dim == 3 and setup.dimension == 3:
@@ -405,6 +428,45 @@ def sedov_metrics(snapshot: dict, case: dict, bin_width: float | None = None) ->
         )
     out["l1_density_relative"] = out["l1_density"] / sol.rho0
     return out
+
+
+def _positions(snapshot: dict, case: dict, setup: SedovSetup, r: np.ndarray, t: float) -> dict:
+    """Where the particles are against where the exact flow carries the gas they started in
+    (`SedovSolution.lagrangian_radius`), free of the density estimate and of the binning:
+    the mass-weighted mean of r / r_exact - 1 over the gas the shock swept last (initial
+    radius in SHELL_BAND R: the dense shell), and in r-z by sectors from the axis (the worst
+    one) and for the particles within 4 h of the axis now between AXIS_BAND R (against those
+    at 20-70 degrees)."""
+    from fvsph_cli.analysis.runs import initial_particles  # (runs imports this module's users)
+
+    sol = setup.solution
+    big_r = float(sol.shock_radius(t))
+    x0 = initial_particles(case)[0][snapshot["id"]][:, : setup.dimension]
+    r0 = np.sqrt(((x0 - setup.centre[: setup.dimension]) ** 2).sum(axis=1))
+    moved = r / np.maximum(sol.lagrangian_radius(r0, t), 1e-300) - 1.0
+    m = snapshot["mass"]
+
+    def mean(sel: np.ndarray) -> float:
+        return float((m[sel] * moved[sel]).sum() / m[sel].sum()) if sel.any() else float("nan")
+
+    shell = (r0 >= SHELL_BAND[0] * big_r) & (r0 < SHELL_BAND[1] * big_r)
+    out = {"shell_position_error": mean(shell)}
+    if not (setup.dimension == 2 and sol.dim == 3):
+        return out
+    x = snapshot["position"]
+    angle = np.degrees(np.arctan2(x[:, 0], np.abs(x[:, 1] - setup.centre[1])))
+    sectors = [mean(shell & (angle >= a) & (angle < a + SECTOR_DEGREES))
+               for a in np.arange(0.0, 90.0, SECTOR_DEGREES)]  # fmt: skip
+    worst = int(np.nanargmax(np.abs(sectors)))
+    band = (r > AXIS_BAND[0] * big_r) & (r < AXIS_BAND[1] * big_r)
+    near = band & (x[:, 0] < AXIS_KERNELS * 2.0 * snapshot["smoothing_length"])
+    off = band & (angle > 20.0) & (angle < 70.0)
+    return out | {
+        "shell_position_error_worst_sector": sectors[worst],
+        "shell_position_error_sector_deg": worst * SECTOR_DEGREES,
+        "axis_position_error": mean(near),
+        "off_axis_position_error": mean(off),
+    }
 
 
 def _axis_profile(snapshot: dict, setup: SedovSetup, r: np.ndarray, r_exact: float) -> dict:

@@ -117,6 +117,59 @@ def _octant_lattice(n: int) -> tuple[np.ndarray, float]:
     return x, s
 
 
+@pytest.mark.parametrize(("dim", "gamma"), [(3, 5 / 3), (2, 1.4), (1, 5 / 3)])
+def test_lagrangian_radius_keeps_the_ambient_mass_inside(dim, gamma):
+    """The gas from r0 lies at r with the exact mass inside r equal to rho0 V(r0) (quadrature
+    of the profile, independent of the grid the map uses); beyond the shock it has not moved."""
+    from scipy.integrate import quad
+
+    sol = SedovSolution(gamma, dim, rho0=2.0, E=3.0)
+    t = 0.2
+    big_r = float(sol.shock_radius(t))
+    r0 = np.array([0.3, 0.6, 0.85, 0.95, 0.995]) * big_r
+    r = sol.lagrangian_radius(r0, t)
+    assert np.all(np.diff(r) > 0) and np.all(r > r0)  # swept outward, order kept
+    for a, b in zip(r0, r, strict=True):
+        inside, _ = quad(lambda x: sol.profile(x, t)["rho"][0] * AREA[dim] * x ** (dim - 1),
+                         0.0, b, limit=400, epsabs=1e-12)  # fmt: skip
+        assert inside == pytest.approx(2.0 * VOLUME[dim] * a**dim, rel=2e-4)
+    assert list(sol.lagrangian_radius([big_r, 1.2 * big_r], t)) == [big_r, 1.2 * big_r]
+
+
+RZ_CASE = {
+    "domain": {"dimension": 2, "geometry": "axisymmetric", "symmetry": ["y"]},
+    "materials": {"gas": {"eos": "ideal_gas", "gamma": 5 / 3}},
+    "bodies": [{"material": "gas", "rho": 1.0, "spacing": 0.02, "lattice": "hcp",
+                "shape": {"kind": "rectangle", "lo": [0.0, 0.0], "hi": [0.5, 0.5]}}],
+    "deposits": [{"energy": 0.5, "position": [0.0, 0.0]}],
+    "solver": {"t_end": 0.05},
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("stretch", [1.0, 1.02])
+def test_positions_against_the_exact_flow_in_rz(stretch):
+    """Rings carried to where the exact flow puts their gas read 0 in every position metric
+    (shell, worst sector, axis, off axis); stretched by 2 % about the centre, +2 %."""
+    from fvsph_cli.analysis.runs import initial_particles
+    from fvsph_cli.case import loads_case
+    from fvsph_cli.case.load import dump_case
+
+    case = loads_case(dump_case(RZ_CASE))
+    x0 = initial_particles(case)[0]
+    sol = SedovSolution(5 / 3)
+    t = 0.05
+    r0 = np.linalg.norm(x0[:, :2], axis=1)
+    x = x0 * (stretch * sol.lagrangian_radius(r0, t) / r0)[:, None]
+    r = np.linalg.norm(x[:, :2], axis=1)
+    snap = {"time": t, "position": x, "id": np.arange(r.size), "mass": 2 * np.pi * x0[:, 0],
+            "smoothing_length": np.full(r.size, 0.024),
+            "density": sol.profile(r, t)["rho"]}  # fmt: skip
+    m = sedov_metrics(snap, case)
+    for key in ("shell_position_error", "shell_position_error_worst_sector",
+                "axis_position_error", "off_axis_position_error"):  # fmt: skip
+        assert m[key] == pytest.approx(stretch - 1.0, abs=2e-4), key
+
+
 def _octant_case(spacing: float) -> dict:
     return {
         "domain": {"dimension": 3, "symmetry": ["x", "y", "z"]},
