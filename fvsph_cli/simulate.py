@@ -290,7 +290,7 @@ def _execute(
             "mean": st.iterations_sum / max(st.steps, 1),
             "non_converged_steps": st.non_converged_steps,
         },
-        "density_bound_resets": run.evaluate.bounded,  # since the start or resume
+        "density_bound_resets": run.evaluate.bounded,  # both sides; since the start or resume
         "resumed": resume is not None,
         "threads": _threads(),
         "version": __version__,

@@ -2,20 +2,23 @@
 
     python docs/scripts/axisymmetric.py          # writes docs/data/axisymmetric_*.csv
     python docs/scripts/axisymmetric.py kernel   # only some: sphere, charge, sedov, kernel,
-                                                 # sedov1d
+                                                 # sedov1d, planar
     python docs/scripts/axisymmetric.py tables   # the markdown tables of docs/axisymmetric.md
 
 1. The paper's charge in r-z (cases/shaped_charge_rz.toml) at 1.96, 0.98 and 0.49 mm for
    standard and fvsph: the maxima over the charge and on its axis at 14.4 and 21.6 us
    (analysis/cutplane.py's charge_maxima, as docs/shaped-charge.md's 3D table), wall time.
 2. The Sedov blast in r-z (cases/sedov_rz.toml) at four spacings, both lattices: the shock
-   radius, the axis against the off-axis particles (analysis/sedov.py), energy.
+   radius, the axis against the off-axis particles (analysis/sedov.py), the particles'
+   positions against the exact flow's (the shell; the axis), energy.
 3. The TNT sphere in 1D spherical (cases/tnt_sphere_1d.toml) at four spacings: the front
    against D t, the peak against p_CJ, energy.
 4. Particles per kernel radius on the axis: the Sedov blast at 0.01 with h_factor 1.2 to 3.
 5. The Sedov blast in 1D spherical (cases/sedov_spherical_1d.toml) at 250, 500 and 1,000
    shells, both methods, and the case with a point deposit (energy's time-step error).
-About 15 minutes on 2 cores.
+6. The same blast as a line in planar 2D, mass and volume forms (the area form without the
+   axis).
+About 25 minutes on 2 cores.
 """
 
 import csv
@@ -40,6 +43,7 @@ SPHERE_SPACINGS = (2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5)
 TIMES = (14.4e-6, 21.6e-6)
 KERNEL_H_FACTORS = (1.2, 1.5, 2.0, 2.5, 3.0)
 SEDOV_1D_SPACINGS = (0.002, 0.001, 0.0005)
+PLANAR_SPACINGS = (0.01, 0.005)
 
 
 def _run(case: Path, outdir: Path, overrides: list[str]) -> tuple[dict, float]:
@@ -84,23 +88,60 @@ def charge_rows(tmp: Path) -> list[dict]:
 
 
 def sedov_rows(tmp: Path) -> list[dict]:
+    """The case on both lattices at four spacings, and on the hexagonal one without
+    solver.density_bound_below (0)."""
     rows = []
-    for lattice in ("hcp", "cubic"):
-        for spacing in SEDOV_SPACINGS:
-            out = tmp / f"sedov_{lattice}_{spacing:g}"
-            overrides = [f"bodies.0.lattice={lattice}", f"bodies.0.spacing={spacing}"]
-            summary, wall = _run(CASES / "sedov_rz.toml", out, overrides)
-            m = run_metrics(out)["final"]
-            rows.append(dict(lattice=lattice, spacing=spacing, rings=summary["n_particles"],
-                             shock_radius_error=m["shock_radius_error"],
-                             shock_radius_outer_error=m["shock_radius_outer_error"],
-                             peak_density=m["peak_density"], l1_density=m["l1_density"],
-                             axis_vs_off_axis=m["axis_vs_off_axis"],
-                             axis_vs_off_axis_max=m["axis_vs_off_axis_max"],
-                             axis_vs_exact=m["axis_vs_exact"],
-                             off_axis_vs_exact=m["off_axis_vs_exact"],
-                             energy_error=summary["energy"]["relative_error"],
-                             wall_s=wall))  # fmt: skip
+    runs = [(lattice, s, below) for lattice, below in (("hcp", None), ("hcp", 0.0), ("cubic", None))
+            for s in SEDOV_SPACINGS]  # fmt: skip
+    for lattice, spacing, below in runs:
+        out = tmp / f"sedov_{lattice}_{spacing:g}_{below}"
+        overrides = [f"bodies.0.lattice={lattice}", f"bodies.0.spacing={spacing}"]
+        if below is not None:  # else the case's
+            overrides.append(f"solver.density_bound_below={below}")
+        summary, wall = _run(CASES / "sedov_rz.toml", out, overrides)
+        m = run_metrics(out)["final"]
+        case, _ = load_run(out)
+        rows.append(dict(lattice=lattice, spacing=spacing, rings=summary["n_particles"],
+                         density_bound_below=case["solver"]["density_bound_below"],
+                         shock_radius_error=m["shock_radius_error"],
+                         shock_radius_outer_error=m["shock_radius_outer_error"],
+                         peak_density=m["peak_density"], l1_density=m["l1_density"],
+                         axis_vs_off_axis=m["axis_vs_off_axis"],
+                         axis_vs_off_axis_max=m["axis_vs_off_axis_max"],
+                         axis_vs_exact=m["axis_vs_exact"],
+                         off_axis_vs_exact=m["off_axis_vs_exact"],
+                         shell_position=m["shell_position_error"],
+                         shell_position_worst_sector=m["shell_position_error_worst_sector"],
+                         axis_position=m["axis_position_error"],
+                         off_axis_position=m["off_axis_position_error"],
+                         energy_error=summary["energy"]["relative_error"],
+                         resets=summary["density_bound_resets"], wall_s=wall))  # fmt: skip
+    return rows
+
+
+def planar_rows(tmp: Path) -> list[dict]:
+    """The same blast as a line in planar 2D (Cartesian, the quarter with mirrors x and y,
+    E = 1 J/m: the cylindrical Sedov solution), fvsph in the mass and volume forms of the
+    continuity equation, each without and with solver.density_bound_below: what the area
+    form does without the axis."""
+    rows = []
+    runs = [(c, s, b) for c in ("mass", "volume") for b in (0.0, 0.95) for s in PLANAR_SPACINGS]
+    for continuity, spacing, below in runs:
+        out = tmp / f"planar_{continuity}_{spacing:g}_{below:g}"
+        overrides = ["domain.geometry=cartesian", 'domain.symmetry=["x", "y"]',
+                     "deposits.0.energy=0.25", f"bodies.0.spacing={spacing}",
+                     f"solver.continuity={continuity}",
+                     f"solver.density_bound_below={below}"]  # fmt: skip
+        summary, wall = _run(CASES / "sedov_rz.toml", out, overrides)
+        m = run_metrics(out)["final"]
+        rows.append(dict(continuity=continuity, density_bound_below=below, spacing=spacing,
+                         particles=summary["n_particles"],
+                         shock_radius_error=m["shock_radius_error"],
+                         shock_radius_outer_error=m["shock_radius_outer_error"],
+                         shell_position=m["shell_position_error"],
+                         peak_density=m["peak_density"], l1_density=m["l1_density"],
+                         energy_error=summary["energy"]["relative_error"],
+                         resets=summary["density_bound_resets"], wall_s=wall))  # fmt: skip
     return rows
 
 
@@ -176,7 +217,7 @@ def sedov_1d_rows(tmp: Path) -> list[dict]:
 
 
 SECTIONS = {"sphere": sphere_rows, "charge": charge_rows, "sedov": sedov_rows,
-            "kernel": kernel_rows, "sedov1d": sedov_1d_rows}  # fmt: skip
+            "kernel": kernel_rows, "sedov1d": sedov_1d_rows, "planar": planar_rows}  # fmt: skip
 
 
 def _write(name: str, rows: list[dict]) -> None:

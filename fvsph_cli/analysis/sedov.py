@@ -455,15 +455,18 @@ def _positions(snapshot: dict, case: dict, setup: SedovSetup, r: np.ndarray, t: 
         return out
     x = snapshot["position"]
     angle = np.degrees(np.arctan2(x[:, 0], np.abs(x[:, 1] - setup.centre[1])))
-    sectors = [mean(shell & (angle >= a) & (angle < a + SECTOR_DEGREES))
-               for a in np.arange(0.0, 90.0, SECTOR_DEGREES)]  # fmt: skip
-    worst = int(np.nanargmax(np.abs(sectors)))
+    starts = np.arange(0.0, 90.0, SECTOR_DEGREES)
+    top = np.append(starts[1:], np.inf)  # the last sector holds the plane z = 0 (90 degrees)
+    sectors = np.array([mean(shell & (angle >= a) & (angle < b))
+                        for a, b in zip(starts, top, strict=True)])  # fmt: skip
+    known = np.isfinite(sectors)  # (none where the run ended before the shock swept a shell)
+    worst = int(np.argmax(np.where(known, np.abs(sectors), -1.0)))
     band = (r > AXIS_BAND[0] * big_r) & (r < AXIS_BAND[1] * big_r)
     near = band & (x[:, 0] < AXIS_KERNELS * 2.0 * snapshot["smoothing_length"])
     off = band & (angle > 20.0) & (angle < 70.0)
     return out | {
-        "shell_position_error_worst_sector": sectors[worst],
-        "shell_position_error_sector_deg": worst * SECTOR_DEGREES,
+        "shell_position_error_worst_sector": float(sectors[worst]) if known.any() else np.nan,
+        "shell_position_error_sector_deg": float(starts[worst]) if known.any() else np.nan,
         "axis_position_error": mean(near),
         "off_axis_position_error": mean(off),
     }

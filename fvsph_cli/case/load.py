@@ -33,6 +33,10 @@ KeyPath = tuple[str | int, ...]
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 _NAME_RULE = "letters, digits, '_' and '-', not starting with a digit"
 _SET_SOURCE = "--set"
+# solver.density_bound_below at most: below a free surface the rows the full-neighbourhood
+# test lets through read down to 0.963 of their density from the positions (h_factor 1.2-3,
+# both lattices, planar and r-z: the square one at 2.5; tests/solver)
+BELOW_MAX = 0.95
 
 
 def dotted(path: Iterable[str | int]) -> str:
@@ -640,6 +644,12 @@ def _check_solver(v: _Validator, solver: dict, path: KeyPath) -> dict:
     if bound and bound <= 1.0:
         v.fail(path + ("density_bound",), "must exceed 1 (a free surface's own ratio is "
                "about 0.73, a full neighbourhood's 1)", bound, "0 (off) or float > 1")  # fmt: skip
+    below = solver["density_bound_below"]
+    if below > BELOW_MAX:
+        v.fail(path + ("density_bound_below",), f"must be at most {BELOW_MAX} (rows below "
+               "a free surface read down to 0.963 with their centroid within 0.05 h, which "
+               "the full-neighbourhood test lets through)", below,
+               f"0 (off) or (0, {BELOW_MAX}]")  # fmt: skip
     plausible.detonator_times(v.root["detonators"], solver["t_end"], v.fail)
     return _ordered(solver, schema.SOLVER)
 

@@ -600,6 +600,18 @@ SOLVER = Table(
             "material, and within one it also acts at a density jump between particles of "
             "unequal mass (docs/volume-form.md)",
         ),
+        Key(
+            "density_bound_below",
+            FLOAT,
+            0.0,
+            bounds=_NONNEGATIVE,
+            doc="the other side: where the positions' density is less than this fraction of "
+            "the integrated one in a full neighbourhood (its kernel-weighted centroid within "
+            "0.05 h: no free surface), the integrated density takes it after the step (the "
+            "volume and area forms' drift in strong expansion: the r-z Sedov blast's hot "
+            "interior, docs/axisymmetric.md); 0 = off, else at most 0.95; no effect with gradh, "
+            "gsph",
+        ),
         Key("t_end", FLOAT, unit="s", bounds=_POSITIVE, doc="end time"),
         Key("max_steps", INT, 10_000_000, bounds="[1, inf)", doc="safety cap on time steps"),
         Key(

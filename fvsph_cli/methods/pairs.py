@@ -327,18 +327,32 @@ def free_surface(dim: int, n_real: int, arrays: dict, nbr) -> None:
 
 
 @njit(cache=True, parallel=True)
-def summed_density_pass(dim, n_real, x, h, rho, weight, material, start, idx, ratio):
+def summed_density_pass(dim, n_real, x, h, rho, weight, material, start, idx, ratio, offset):
     """ratio_i = sum_j weight_j W(r_ij, h_ij) / rho_i over i's own material, with the self
     term weight_i W(0, h_i): the density the particles' positions give over the integrated
     one (weight = m in the mass and volume forms, m / (A_k |r|^k) on rings; 1 in a full
     neighbourhood, about 0.73 on a free surface or a material interface, far above 1 where
-    the integrated density has drifted below the positions': solver.density_bound)."""
+    the integrated density has drifted below the positions': solver.density_bound).
+    offset_i = |sum_j V_j (x_j - x_i) W_ij| / (h_i sum_j V_j W_ij), V_j = weight_j / rho_j:
+    how far off centre the neighbourhood's kernel-weighted centroid lies, in units of h (a
+    few 0.01 in a full one, about 0.3 on a free surface: solver.density_bound_below)."""
     for i in prange(n_real):
         s = weight[i] * kernel_w(0.0, h[i], dim)
+        shepard = s / rho[i]
+        c0 = 0.0
+        c1 = 0.0
+        c2 = 0.0
         for k in range(start[i], start[i + 1]):
             j = idx[k]
             if material[j] != material[i]:
                 continue  # a denser material next to it is no deficit of its own
             r = pair_distance(x, i, j, dim)
-            s += weight[j] * kernel_w(r, 0.5 * (h[i] + h[j]), dim)
+            w = kernel_w(r, 0.5 * (h[i] + h[j]), dim)
+            s += weight[j] * w
+            vw = weight[j] / rho[j] * w
+            shepard += vw
+            c0 += vw * (x[j, 0] - x[i, 0])
+            c1 += vw * (x[j, 1] - x[i, 1])
+            c2 += vw * (x[j, 2] - x[i, 2])
         ratio[i] = s / rho[i]
+        offset[i] = math.sqrt(c0 * c0 + c1 * c1 + c2 * c2) / (h[i] * shepard)

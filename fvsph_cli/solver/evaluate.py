@@ -133,13 +133,24 @@ def material_in_order(perm, n, ghost_src, material_state, out):
         out[n + g] = out[ghost_src[g]]
 
 
+# solver.density_bound_below acts only in a full neighbourhood: its kernel-weighted centroid
+# within this many h of the particle (measured: 95 % of the r-z Sedov blast's rings below
+# 0.05, those it resets 0.03 at the median; a free surface's outer row 0.28, the next 0.04
+# on the square lattice and 0.07 on the hexagonal one, at h_factor 1.5)
+FULL_NEIGHBOURHOOD_OFFSET = 0.05
+
+
 @njit(cache=True, parallel=True)
-def apply_density_bound(n, ratio, bound, dim, rho, h):
-    """solver.density_bound: where the positions' density is more than `bound` times the
-    integrated one, the integrated density takes it (h with it, h rho^(1/d) kept); the count."""
+def apply_density_bound(n, ratio, offset, bound, below, dim, rho, h):
+    """solver.density_bound and density_bound_below: where the positions' density is more
+    than `bound` times the integrated one, or less than `below` times it in a full
+    neighbourhood (`offset`), the integrated density takes it (h with it, h rho^(1/d) kept);
+    the count."""
     count = 0
     for i in prange(n):
-        if ratio[i] > bound:
+        above = bound > 0.0 and ratio[i] > bound
+        drifted = ratio[i] < below and offset[i] < FULL_NEIGHBOURHOOD_OFFSET
+        if above or drifted:
             rho[i] *= ratio[i]
             h[i] *= ratio[i] ** (-1.0 / dim)
             count += 1
@@ -176,6 +187,8 @@ class Evaluator:
         # positions')
         summed = "rho" in self.method.summed
         self.density_bound = 0.0 if summed else params.solver.density_bound
+        self.density_bound_below = 0.0 if summed else params.solver.density_bound_below
+        self.bounding = bool(self.density_bound or self.density_bound_below)
         self.bounded = 0  # particles whose density the bound reset, over the run
         # the ghosted fields by rank: one Morton-ordered block each (reals, then ghosts)
         self.blocks = {r: ghost_fields(fields, r) for r in (0, 1, 2)}
@@ -353,17 +366,20 @@ class Evaluator:
             ring_weights(n_all, arrays["area"], arrays["rho"], weight)
         material = self.ws.get("material_sorted", n_all, np.int64)
         material_in_order(perm, n, arrays["ghost_src"], materials, material)
-        ratio = self.ws.get("summed_ratio", n)
+        ratio, offset = self.ws.get("summed_ratio", n), self.ws.get("summed_offset", n)
         summed_density_pass(self.dim, n, arrays["x"], arrays["h"], arrays["rho"], weight,
-                            material, nbr[0], nbr[1], ratio)  # fmt: skip
+                            material, nbr[0], nbr[1], ratio, offset)  # fmt: skip
         scatter_scalar(perm, n, ratio, self.ws.get("summed_ratio_state", n))
+        scatter_scalar(perm, n, offset, self.ws.get("summed_offset_state", n))
 
     def after_step(self, state: State) -> None:
-        """After the step's last kick: the density bound, from the step's evaluation."""
-        if self.density_bound:
+        """After the step's last kick: the density bounds, from the step's evaluation."""
+        if self.bounding:
             ratio = self.ws.get("summed_ratio_state", state.n)
-            self.bounded += apply_density_bound(state.n, ratio, self.density_bound, self.dim,
-                                                state.rho, state.h)  # fmt: skip
+            offset = self.ws.get("summed_offset_state", state.n)
+            self.bounded += apply_density_bound(state.n, ratio, offset, self.density_bound,
+                                                self.density_bound_below, self.dim, state.rho,
+                                                state.h)  # fmt: skip
 
     def burn_and_eos(self, state: State) -> None:
         self.burn(state, self.burn_params, self.dt)
@@ -391,7 +407,7 @@ class Evaluator:
                       arrays["drho"],
                       arrays["du"], arrays["mu_max"], arrays["f"], rho_rate, state.acc,
                       state.drho, state.du, state.dh, state.mu_max, state.f)  # fmt: skip
-        if self.density_bound:
+        if self.bounding:
             self._summed_ratio(n, arrays, nbr, perm, state.material)
         for f in self.extra_rates:
             scatter_rows(perm, n, arrays[f.name].reshape(n, f.components), state.rows(f.name))

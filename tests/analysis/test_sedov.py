@@ -146,10 +146,10 @@ RZ_CASE = {
 }  # fmt: skip
 
 
-@pytest.mark.parametrize("stretch", [1.0, 1.02])
-def test_positions_against_the_exact_flow_in_rz(stretch):
-    """Rings carried to where the exact flow puts their gas read 0 in every position metric
-    (shell, worst sector, axis, off axis); stretched by 2 % about the centre, +2 %."""
+def _rz_snapshot(stretch_axis: float, seed: int = 3) -> tuple[dict, dict]:
+    """RZ_CASE's rings carried to where the exact flow puts their gas at t = 0.05, those it
+    puts within 0.048 m (4 h, h = 0.012) of the axis stretched by `stretch_axis` about the
+    centre; rows shuffled (ids kept)."""
     from fvsph_cli.analysis.runs import initial_particles
     from fvsph_cli.case import loads_case
     from fvsph_cli.case.load import dump_case
@@ -159,15 +159,41 @@ def test_positions_against_the_exact_flow_in_rz(stretch):
     sol = SedovSolution(5 / 3)
     t = 0.05
     r0 = np.linalg.norm(x0[:, :2], axis=1)
-    x = x0 * (stretch * sol.lagrangian_radius(r0, t) / r0)[:, None]
-    r = np.linalg.norm(x[:, :2], axis=1)
-    snap = {"time": t, "position": x, "id": np.arange(r.size), "mass": 2 * np.pi * x0[:, 0],
-            "smoothing_length": np.full(r.size, 0.024),
+    x = x0 * (sol.lagrangian_radius(r0, t) / r0)[:, None]
+    x *= np.where(x[:, 0] < 0.048, stretch_axis, 1.0)[:, None]
+    order = np.random.default_rng(seed).permutation(r0.size)
+    r = np.linalg.norm(x[order, :2], axis=1)
+    snap = {"time": t, "position": x[order], "id": order, "mass": 2 * np.pi * x0[order, 0],
+            "smoothing_length": np.full(r.size, 0.012),
             "density": sol.profile(r, t)["rho"]}  # fmt: skip
+    return snap, case
+
+
+def test_positions_against_the_exact_flow_in_rz():
+    """Rings carried to where the exact flow puts their gas read 0 in every position metric
+    (shell, worst sector, axis, off axis); those within 4 h of the axis (8 degrees at the
+    shell) stretched by 2 %: the axis reads +2 %, the
+    rings at 20-70 degrees 0, the worst sector is the one at the axis, part of it stretched."""
+    snap, case = _rz_snapshot(1.0)
     m = sedov_metrics(snap, case)
     for key in ("shell_position_error", "shell_position_error_worst_sector",
                 "axis_position_error", "off_axis_position_error"):  # fmt: skip
-        assert m[key] == pytest.approx(stretch - 1.0, abs=2e-4), key
+        assert abs(m[key]) < 2e-4, (key, m[key])
+    m = sedov_metrics(*_rz_snapshot(1.02))
+    assert m["axis_position_error"] == pytest.approx(0.02, abs=2e-4)
+    assert abs(m["off_axis_position_error"]) < 2e-4
+    assert m["shell_position_error_sector_deg"] == 0.0
+    assert 0.002 < m["shell_position_error_worst_sector"] < 0.018
+    assert 0.0 < m["shell_position_error"] < 0.002  # mass-weighted: rings near the axis are light
+
+
+def test_positions_of_an_empty_shell_band_are_nan():
+    """No gas from 0.8-0.98 R in the snapshot (here the rings beyond 0.2 m dropped; a body
+    smaller than the blast): the shell and sector metrics are nan, not an error."""
+    snap, case = _rz_snapshot(1.0)
+    keep = np.linalg.norm(snap["position"][:, :2], axis=1) < 0.2  # the rings inside 0.2 m
+    m = sedov_metrics({k: (v[keep] if np.ndim(v) else v) for k, v in snap.items()}, case)
+    assert np.isnan(m["shell_position_error"]) and np.isnan(m["shell_position_error_worst_sector"])
 
 
 def _octant_case(spacing: float) -> dict:

@@ -211,3 +211,13 @@ def test_ignition_growth_run_stopped_and_resumed_ends_bit_identical(run_case_fil
     overrides = ["bodies.0.spacing=4e-4", "solver.t_end=1.5e-6", "output.every=5e-7"]
     assert_stopped_and_resumed_ends_bit_identical(run_case_file, "compb_ig_impact_1d.toml",
                                                   overrides, 150)  # fmt: skip
+
+
+def test_density_bound_below_resets_across_the_resume_end_bit_identical(run_case_file):
+    """solver.density_bound_below (cases/sedov_rz.toml sets 0.95) at 635 rings to t = 0.02:
+    resets before and after the cut at step 300; the resumed run ends bit for bit."""
+    overrides = ["bodies.0.spacing=0.02", "solver.t_end=0.02", "output.every=0.01"]
+    _, cut = run_case_file("sedov_rz.toml", overrides, max_steps=300, tag="probe")
+    _, whole = run_case_file("sedov_rz.toml", overrides, tag="whole2")
+    assert 0 < cut["density_bound_resets"] < whole["density_bound_resets"], (cut, whole)
+    assert_stopped_and_resumed_ends_bit_identical(run_case_file, "sedov_rz.toml", overrides, 300)

@@ -109,16 +109,23 @@ REDUCED_SEDOV = ["bodies.0.spacing=0.02", "solver.t_end=0.03", "output.every=0.0
 
 
 def test_reduced_sedov_in_rz(run_case_file):
-    """635 rings to t = 0.03 s at the case's cfl (0.04): the spherical blast's radius, the
-    axis against the rest and energy to 1e-4 (the case to 0.05 s at 0.005: docs/
-    axisymmetric.md); energy to time-step error: halving cfl from 0.1 divides it by 3.6."""
+    """635 rings to t = 0.03 s at the case's cfl (0.04) and density_bound_below (0.95, 33
+    resets here): the spherical blast's radius, the axis against the rest and energy to 1e-4
+    (the case to 0.05 s at 0.005: docs/axisymmetric.md); energy to time-step error: halving
+    cfl from 0.1 divides it by 3.6."""
     outdir, summary = run_case_file("sedov_rz.toml", REDUCED_SEDOV)
     assert summary["status"] == "done"
+    assert summary["density_bound_resets"] > 0  # the case's bound acts (33 here)
     final = run_metrics(outdir)["final"]
     assert final["energy_total"] == 1.0  # the half above z = 0 holds half of it
-    assert abs(final["shock_radius_error"]) < 0.04, final  # measured -2.35 %
-    assert final["axis_vs_off_axis"] < 0.1, final  # measured 0.048
+    assert abs(final["shock_radius_error"]) < 0.04, final  # measured -2.05 %
+    assert final["axis_vs_off_axis"] < 0.1, final  # measured 0.050
     assert abs(summary["energy"]["relative_error"]) < 1e-4, summary["energy"]  # -7.3e-5
+    # the gas the shock swept last, against where the exact flow carries it: +1.4 % here
+    # (+0.2 % for the case at 0.005); the gas near the axis behind it lags, -6.6 % at this
+    # resolution (-3.2 % at 20-70 degrees; -1.4 % against -0.3 % at 0.005)
+    assert abs(final["shell_position_error"]) < 0.03, final
+    assert final["axis_position_error"] > -0.12, final
     errors = []
     for cfl in (0.1, 0.05):
         _, run = run_case_file("sedov_rz.toml", [*REDUCED_SEDOV, f"solver.cfl={cfl}"],
@@ -199,3 +206,18 @@ def test_noh_cylindrical_implosion(run_case_file, method, density_bound):
     assert abs(pressure / (16.0 / 3.0) - 1.0) < density_bound, pressure
     assert abs(shock - exact) < 2 * 0.005, (shock, exact)
     assert abs(summary["energy"]["relative_error"]) < 1e-4
+
+
+@pytest.mark.slow
+def test_sedov_rz_case_meets_the_bounds(run_case_file):
+    """cases/sedov_rz.toml as it stands (9,951 rings, about 5 minutes on one core): the shock
+    radius by the density peak within 2 % of the exact one (measured -1.51 %), the rings
+    within two kernels of the axis within 5 % of the exact profile and of the rings off it
+    (2.9 %, 3.7 %), energy to 1e-4 (-7.5e-5); the gas the shock swept last where the exact
+    flow carries it (+0.2 %)."""
+    outdir, summary = run_case_file("sedov_rz.toml")
+    final = run_metrics(outdir)["final"]
+    assert abs(final["shock_radius_error"]) < 0.02, final
+    assert final["axis_vs_exact"] < 0.05 and final["axis_vs_off_axis"] < 0.05, final
+    assert abs(final["shell_position_error"]) < 0.01, final
+    assert abs(summary["energy"]["relative_error"]) < 1e-4, summary["energy"]
