@@ -109,6 +109,11 @@ def test_a_jump_between_materials_is_no_deficit():
     ratio = evaluate.ws.get("summed_ratio_state", state.n)
     assert ratio[np.abs(state.x[:, 0]) < 0.01].max() < 1.01, ratio.max()
     assert ratio[(state.x[:, 0] < 0.18) & (state.x[:, 0] > -0.18)].min() > 0.7
+    # and to density_bound_below the interface is a free surface: its own material's
+    # centroid lies off centre wherever the ratio is below 0.95, so nothing is reset there
+    offset = evaluate.ws.get("summed_offset_state", state.n)
+    thin = ratio < 0.95
+    assert thin.sum() >= 2 and offset[thin].min() > FULL_NEIGHBOURHOOD_OFFSET, offset[thin]
 
 
 # --------------------------------------------------------------------------- the other side
