@@ -35,6 +35,7 @@ TAGS = {  # summary failure_code (fvsph_cli/solver/failures.py) -> reason tag
     "dt_floor": "stalled time step",
     "not_converged": "rho/h iteration did not converge",
     "through_wall": "particle through a wall",
+    "axis_crossed": "ring across the axis",
     "h_runaway": "h ran away",
     "out_of_memory": "out of memory",
     "write_failed": "output not written",

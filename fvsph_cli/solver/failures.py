@@ -11,6 +11,7 @@ FAILURES = {  # code -> what it means (docs/output.md lists them)
     "dt_floor": "the time step fell below solver.dt_min (0: 1e-6 of the first step)",
     "not_converged": "the method's rho/h iteration did not converge",
     "through_wall": "a particle crossed a wall (its mirror ghosts need it inside)",
+    "axis_crossed": "a ring (shell) reached or crossed the axis in curvilinear geometry (r <= 0)",
     "h_runaway": "a particle's neighbour list passed 50 times the kernel's nominal count and the "
     "lists a quarter of the memory (its smoothing length ran away, as alone at a vacuum corner)",
     "out_of_memory": "an array of the step could not be allocated",

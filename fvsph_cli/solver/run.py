@@ -138,6 +138,13 @@ class Run:
             behind = (state.geometry.inside(state.x) <= 0.0).any(axis=1)
             if behind.any():
                 raise Failure("through_wall", "a particle crossed a wall", state.ids[behind])
+        if state.geometry.curvature:
+            # a ring (shell) at r <= 0 has no volume and its hoop terms divide by r: the axis
+            # is a mirror its ghosts need it outside of, as a wall's
+            crossed = state.x[:, 0] <= 0.0
+            if crossed.any():
+                raise Failure("axis_crossed", "a ring (shell) reached or crossed the axis "
+                              "(r <= 0)", state.ids[crossed])  # fmt: skip
         method = self.evaluate.method
         if not method.iteration:
             return

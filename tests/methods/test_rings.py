@@ -221,3 +221,22 @@ def test_sedov_rz_case_meets_the_bounds(run_case_file):
     assert final["axis_vs_exact"] < 0.05 and final["axis_vs_off_axis"] < 0.05, final
     assert abs(final["shell_position_error"]) < 0.01, final
     assert abs(summary["energy"]["relative_error"]) < 1e-4, summary["energy"]
+
+
+@pytest.mark.parametrize("text", [GAS_RZ, GAS_1D])
+def test_a_ring_across_the_axis_fails_the_run(text):
+    """A ring (shell) at r <= 0 has no volume and its hoop terms divide by r: the run fails
+    with axis_crossed (summary and checkpoint as for every failure), naming it."""
+    from fvsph_cli.solver.failures import Failure
+    from fvsph_cli.solver.run import Run
+
+    case = loads_case(text, [])
+    state = prepare(case)
+    run = Run(case, state, on_output=lambda s: None)
+    info = {"iterations": 1, "change": 0.0, "worst": 0}
+    run.check_state(info)  # all off the axis
+    nearest = int(np.argmin(state.x[:, 0]))
+    state.x[nearest, 0] = 0.0
+    with pytest.raises(Failure, match="crossed the axis") as exc:
+        run.check_state(info)
+    assert exc.value.code == "axis_crossed" and exc.value.ids == [int(state.ids[nearest])]

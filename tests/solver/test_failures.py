@@ -124,3 +124,14 @@ def test_a_failure_in_the_first_evaluation_ends_the_run_with_a_summary(run_case_
     assert summary["status"] == "failed" and summary["failure_code"] == "h_runaway"
     assert summary["steps"] == 0 and "at t = 0 s, step 0" in summary["reason"]
     assert json.loads((outdir / "summary.json").read_text())["status"] == "failed"
+
+
+def test_every_failure_code_is_documented_and_classified():
+    """docs/output.md's table and the stability map's tags name every code of FAILURES."""
+    from fvsph_cli.analysis.stability import TAGS
+    from fvsph_cli.solver.failures import FAILURES
+
+    table = (Path(__file__).resolve().parents[2] / "docs" / "output.md").read_text()
+    for code in FAILURES:
+        assert f"| `{code}` |" in table, code
+        assert code in TAGS, code
