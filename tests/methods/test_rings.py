@@ -240,3 +240,36 @@ def test_a_ring_across_the_axis_fails_the_run(text):
     with pytest.raises(Failure, match="crossed the axis") as exc:
         run.check_state(info)
     assert exc.value.code == "axis_crossed" and exc.value.ids == [int(state.ids[nearest])]
+
+
+def _charge_integrals(outdir, whole: float) -> dict:
+    """Kinetic energy (J) and the mass (kg) faster than 2 and 4 km/s toward the cone's
+    opening (-z), of the whole charge, at 14.4 and 21.6 us."""
+    case, snaps = load_run(outdir)
+    axial = 1 if case["domain"].get("geometry") == "axisymmetric" else 2
+    out = {}
+    for snap in snaps:
+        t = round(snap["time"] * 1e6, 1)
+        if t in (14.4, 21.6):
+            m, v = snap["mass"] * whole, snap["velocity"]
+            toward = -v[:, axial]
+            out[t] = {"ke": 0.5 * (m * (v**2).sum(axis=1)).sum(),
+                      "fast2": m[toward > 2e3].sum(), "fast4": m[toward > 4e3].sum()}  # fmt: skip
+    return out
+
+
+@pytest.mark.slow
+def test_charge_in_rz_against_the_3d_quarter_at_the_same_spacing(run_case_file):
+    """The paper's charge at 1.96 mm, fvsph, r-z (1,020 rings) against the 3D quarter (19,316
+    particles, about a minute): the axis maxima are not resolved at this spacing in either
+    (docs/shaped-charge.md), but what the products carry is. Measured: kinetic energy +4.4 %
+    at 14.4 us and +2.0 % at 21.6 us (the r-z one within 0.7 % of its own at 0.98 mm); the
+    mass faster than 2 km/s toward the opening +2.8 %, than 4 km/s -4.8 % at 21.6 us."""
+    quarter, _ = run_case_file("shaped_charge_3d_quarter.toml",
+                               ["output.times=[14.4e-6, 21.6e-6]"], tag="quarter")  # fmt: skip
+    rings, _ = run_case_file("shaped_charge_rz.toml", tag="rz")
+    q, r = _charge_integrals(quarter, 4.0), _charge_integrals(rings, 1.0)
+    for t in (14.4, 21.6):
+        assert abs(r[t]["ke"] / q[t]["ke"] - 1.0) < 0.05, (t, r[t], q[t])
+    assert abs(r[21.6]["fast2"] / q[21.6]["fast2"] - 1.0) < 0.05, (r, q)
+    assert abs(r[21.6]["fast4"] / q[21.6]["fast4"] - 1.0) < 0.10, (r, q)
