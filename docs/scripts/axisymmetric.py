@@ -26,6 +26,7 @@ import json
 import sys
 import tempfile
 import time
+import tomllib
 from pathlib import Path
 
 from click.testing import CliRunner
@@ -100,9 +101,10 @@ def sedov_rows(tmp: Path) -> list[dict]:
             overrides.append(f"solver.density_bound_below={below}")
         summary, wall = _run(CASES / "sedov_rz.toml", out, overrides)
         m = run_metrics(out)["final"]
-        case, _ = load_run(out)
+        with open(out / "case.toml", "rb") as fh:  # the resolved case: the bound it ran with
+            ran_below = tomllib.load(fh)["solver"]["density_bound_below"]
         rows.append(dict(lattice=lattice, spacing=spacing, rings=summary["n_particles"],
-                         density_bound_below=case["solver"]["density_bound_below"],
+                         density_bound_below=ran_below,
                          shock_radius_error=m["shock_radius_error"],
                          shock_radius_outer_error=m["shock_radius_outer_error"],
                          peak_density=m["peak_density"], l1_density=m["l1_density"],

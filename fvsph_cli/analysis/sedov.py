@@ -51,6 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import quad, solve_ivp
 
+from fvsph_cli.analysis.runs import initial_particles
 from fvsph_cli.eos import eos_module
 
 LAM_MIN = 1e-2  # inner end of the ODE integration; the centre's power laws beyond
@@ -430,6 +431,12 @@ def sedov_metrics(snapshot: dict, case: dict, bin_width: float | None = None) ->
     return out
 
 
+def _angle_from_axis(x: np.ndarray, setup: SedovSetup) -> np.ndarray:
+    """r-z: each ring's angle from the axis seen from the blast's centre, degrees (0 on the
+    axis, 90 on the plane z = centre)."""
+    return np.degrees(np.arctan2(x[:, 0], np.abs(x[:, 1] - setup.centre[1])))
+
+
 def _positions(snapshot: dict, case: dict, setup: SedovSetup, r: np.ndarray, t: float) -> dict:
     """Where the particles are against where the exact flow carries the gas they started in
     (`SedovSolution.lagrangian_radius`), free of the density estimate and of the binning:
@@ -437,8 +444,6 @@ def _positions(snapshot: dict, case: dict, setup: SedovSetup, r: np.ndarray, t: 
     radius in SHELL_BAND R: the dense shell), and in r-z by sectors from the axis (the worst
     one) and for the particles within 4 h of the axis now between AXIS_BAND R (against those
     at 20-70 degrees)."""
-    from fvsph_cli.analysis.runs import initial_particles  # (runs imports this module's users)
-
     sol = setup.solution
     big_r = float(sol.shock_radius(t))
     x0 = initial_particles(case)[0][snapshot["id"]][:, : setup.dimension]
@@ -454,7 +459,7 @@ def _positions(snapshot: dict, case: dict, setup: SedovSetup, r: np.ndarray, t: 
     if not (setup.dimension == 2 and sol.dim == 3):
         return out
     x = snapshot["position"]
-    angle = np.degrees(np.arctan2(x[:, 0], np.abs(x[:, 1] - setup.centre[1])))
+    angle = _angle_from_axis(x, setup)
     starts = np.arange(0.0, 90.0, SECTOR_DEGREES)
     top = np.append(starts[1:], np.inf)  # the last sector holds the plane z = 0 (90 degrees)
     sectors = np.array([mean(shell & (angle >= a) & (angle < b))
@@ -485,7 +490,7 @@ def _axis_profile(snapshot: dict, setup: SedovSetup, r: np.ndarray, r_exact: flo
     sol = setup.solution
     x, rho = snapshot["position"], snapshot["density"]
     near = x[:, 0] < AXIS_KERNELS * 2.0 * snapshot["smoothing_length"]
-    angle = np.degrees(np.arctan2(x[:, 0], np.abs(x[:, 1] - setup.centre[1])))
+    angle = _angle_from_axis(x, setup)
     off = (angle > 20.0) & (angle < 70.0)
     width = AXIS_BIN * setup.spacing  # a few axis particles per shell at least
     edges, axis_mean, _ = shell_profile(r[near], rho[near], width, 1.25 * r_exact)
