@@ -578,6 +578,30 @@ def _unreacted_line(case: dict, state) -> dict:
     return {"unlit explosive": text}
 
 
+def _time_evaluations(evaluator, state, repeats: int = 2) -> tuple[float, float]:
+    """Seconds per rate evaluation, and the share of the threads' CPU they got.
+
+    On a busy (or niced) process the wall time counts the time it waited for a core, which
+    the run need not: the estimate takes the smaller of wall and process CPU time, which on
+    an idle machine is the wall time and on a loaded one no more than threads x the idle."""
+    wall0, cpu0 = time.perf_counter(), time.process_time()
+    for _ in range(repeats):
+        evaluator(state)
+    wall = (time.perf_counter() - wall0) / repeats
+    cpu = (time.process_time() - cpu0) / repeats
+    return min(wall, cpu), cpu / max(wall * _threads(), 1e-12)
+
+
+def _busy_line(cpu_share: float) -> dict:
+    """A warning for `check` when the timed evaluations waited for cores."""
+    if cpu_share >= 0.5:
+        return {}
+    return {
+        "machine busy": f"the timed evaluations got {cpu_share:.0%} of {_threads()} threads' "
+        "CPU; the estimate counts CPU time, not the wait"
+    }
+
+
 def estimate(case: dict) -> dict:
     """Particle count per body, dimension, memory and an estimate of steps and wall time from
     rate evaluations at t = 0 (the first loads the Numba cache; the next two are timed)."""
@@ -587,10 +611,7 @@ def estimate(case: dict) -> dict:
     choose_threads(state.n)  # the estimate is for the threads the run will use
     evaluator = Evaluator(case, state.fields)
     info = evaluator(state)
-    t0 = time.perf_counter()
-    for _ in range(2):
-        evaluator(state)
-    per_step = (time.perf_counter() - t0) / 2
+    per_step, cpu_share = _time_evaluations(evaluator, state)
     dt0, _ = next_dt(state, case)
     dt_det = detonation_dt(case, state)
     dt = min(dt0, dt_det)
@@ -617,5 +638,6 @@ def estimate(case: dict) -> dict:
         f"estimated wall time (s, {_threads()} threads, plus about 1 s start-up)": (
             f"{steps * per_step:.3g}"
         ),
+        **_busy_line(cpu_share),
         "estimated memory (MB)": round(state.n * BYTES_PER_PARTICLE / 1e6 + 60, 1),
     }
