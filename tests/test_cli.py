@@ -16,7 +16,9 @@ def invoke(*args):
 
 # the full 3D charge (75,784 particles) and the 3D target (40,313, its few steps 5.5 s) are
 # the slow cases: their quarter and r-z twins run by default
-SLOW_CASES = ("shaped_charge_3d", "lined_charge_target_3d_quarter")
+# as shipped these are 40,000-90,000 particles (15-30 s a test); the reduced regression
+# matrix runs their physics (the 3D target's through its charge's and its target's)
+SLOW_CASES = ("shaped_charge_3d", "lined_charge_3d_quarter", "lined_charge_target_3d_quarter")
 SHIPPED = [
     pytest.param(p, marks=pytest.mark.slow) if p.stem in SLOW_CASES else p
     for p in sorted(CASES.glob("*.toml"))

@@ -83,7 +83,9 @@ REDUCED = {
         "bodies.1.shape.hi=[0.006, 0.0008, 0.0008]",
     ],
     # strength in r-z (issue 16, second part); recorded when added (stop 29)
-    "taylor_bar_rz.toml": ["bodies.0.spacing=5e-4"],
+    # to 40 us (half its run: the bar still flowing) since stop 34, re-recorded then, for
+    # make test's 3 minutes
+    "taylor_bar_rz.toml": ["bodies.0.spacing=5e-4", "solver.t_end=4e-5"],
     # the lined charge (issue 17); recorded when added (stop 31). The 3D quarter is in the
     # reduced matrix only: as shipped (1 mm, 150,000 particles) it is two hours on one core;
     # reduced (under 2,000 particles: one thread) it runs to 20 us, as at 5 mm fvsph fails at
