@@ -14,10 +14,10 @@ def invoke(*args):
     return CliRunner().invoke(main, [str(a) for a in args])
 
 
-# the full 3D charge (75,784 particles) and the 3D target (40,313, its few steps 5.5 s) are
-# the slow cases: their quarter and r-z twins run by default
-# as shipped these are 40,000-90,000 particles (15-30 s a test); the reduced regression
-# matrix runs their physics (the 3D target's through its charge's and its target's)
+# the full 3D charge (75,784 particles), the lined 3D quarter (88,963) and the 3D target
+# (57,429) are the slow cases (a few steps 5-15 s each): their r-z twins run by default, and
+# the reduced regression matrix runs their physics (the 3D target's through its charge's and
+# its target's)
 SLOW_CASES = ("shaped_charge_3d", "lined_charge_3d_quarter", "lined_charge_target_3d_quarter")
 SHIPPED = [
     pytest.param(p, marks=pytest.mark.slow) if p.stem in SLOW_CASES else p
