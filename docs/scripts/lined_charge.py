@@ -14,6 +14,9 @@ quarter: cases/lined_charge_3d_quarter.toml (standard, 1.2 mm; and fvsph in the 
          with standard and with fvsph (the liner 2 layers in all) to 40 us: the 3D quarter
          against r-z at matched spacing; docs/data/lined_charge_quarter*.csv (about an hour
          on 2 cores).
+mixed:   the r-z case (standard and fvsph) at the 3D target case's spacings (explosive 2.4 mm,
+         liner 0.67 mm) against that case's 3D jet at 40 us (run target_3d first);
+         docs/data/lined_charge_quarter_mixed.csv (about 4 minutes a run on one core).
 target:  cases/lined_charge_target_rz.toml (1 mm, fvsph) with the 4340 target's face at 80
          mm and at 40 mm (to 150 us), and cases/lined_charge_cased_rz.toml (the
          0.7 mm charge in a 5 mm steel case, to 40 us): the penetration against the stretching
@@ -21,11 +24,12 @@ target:  cases/lined_charge_target_rz.toml (1 mm, fvsph) with the 4340 target's 
          docs/data/lined_charge_target.csv, docs/data/lined_charge_cased.csv,
          docs/figures/lined_charge_target.png (about 30 minutes, each run on one core).
 target_3d: cases/lined_charge_target_3d_quarter.toml (the 3D quarter, the explosive at 2.4 mm,
-         the liner at 1.2 mm, standard) with the target's face at 40 and 80 mm, to 75 us,
-         and at 40 mm with the liner at 0.67 mm (3 layers) and with the target's strength
-         off: the penetration in 3D against the same estimate;
-         docs/data/lined_charge_target_3d.csv, docs/figures/lined_charge_target_3d.png
-         (about 30 minutes a run on one core, 75 minutes the refined one).
+         the liner at 0.67 mm, 3 layers, standard, solver.h_max = 3) with the target's face
+         at 40 and 80 mm, to 75 us; at 40 mm without the h cap; with the liner at 1.2 mm
+         (2 layers, no cap) at 40 and 80 mm and with the target's strength off: the
+         penetration in 3D against the same estimate; docs/data/lined_charge_target_3d.csv,
+         docs/figures/lined_charge_target_3d.png (about 100 minutes a refined run on one
+         core, 30 minutes a 1.2 mm one).
 rod:     cases/rod_penetration_rz.toml (a copper rod at 6 km/s into 4340) at 0.5, 0.25 and
          0.177 mm, and at 0.25 mm without strength: the steady penetration rate against
          Bernoulli's; docs/data/rod_penetration.csv (about 12 minutes).
@@ -171,6 +175,32 @@ def quarter(plot_only: bool) -> None:
     _write(DATA / "lined_charge_quarter_elements.csv", elements)
 
 
+# the 3D target case's spacings: the explosive at 2.4 mm, the liner at 0.67 mm (3 layers)
+MIXED = ["bodies.0.spacing=2.4e-3", "bodies.1.spacing=6.67e-4"]
+
+
+def mixed(plot_only: bool) -> None:
+    """r-z against the 3D quarter at the 3D target case's spacings, at 40 us: the 3D jet from
+    the 80 mm target run (run target_3d first), before the jet reaches that target."""
+    from fvsph_cli.analysis.jet import Liner, jet_metrics
+
+    outs = {"target3d_0.67mm_80mm": RUNS / "target3d_0.67mm_80mm"}
+    for method in ("standard", "fvsph"):
+        name = f"rz_mixed_2.4_0.67_{method}"
+        outs[name] = _run(name, RZ, MIXED + [f'solver.method="{method}"'], plot_only)
+    rows = []
+    for name, out in outs.items():
+        case, snaps = load_run(out)
+        snap = min(snaps, key=lambda s: abs(s["time"] - 40e-6))
+        m = jet_metrics(snap, Liner(case), float(case["analysis"]["jet_cutoff"]))
+        rows.append({"run": name, "time_us": m["time"] * 1e6, "tip_speed": m["tip_speed"],
+                     "front_speed": m["front_speed"], "jet_mass_g": m["jet_mass"] * 1e3,
+                     "jet_kinetic_energy_kJ": m["jet_kinetic_energy"] / 1e3,
+                     "jet_radius_mm": m["jet_radius"] * 1e3,
+                     "tip_radius_mm": m["tip_radius"] * 1e3})  # fmt: skip
+    _write(DATA / "lined_charge_quarter_mixed.csv", rows)
+
+
 def _target_row(name: str, out: Path, at: float | None = None) -> dict:
     """A target run's depth at its end (or at the snapshot nearest `at`, s) beside the
     hydrodynamic estimate from its own jet."""
@@ -196,27 +226,37 @@ def _target_row(name: str, out: Path, at: float | None = None) -> dict:
 
 
 def target_3d(plot_only: bool) -> None:
-    """Penetration into 4340 at 40 and 80 mm in the 3D quarter (the explosive at 2.4 mm); at
-    40 mm with the liner refined to 3 layers, and with the target's strength off."""
+    """Penetration into 4340 at 40 and 80 mm in the 3D quarter (the explosive at 2.4 mm): as
+    shipped (the liner at 0.67 mm, 3 layers, h held at 3 times its initial), and with the
+    liner at 1.2 mm (2 layers), without the h cap, and with the target's strength off."""
+    coarse = ["bodies.1.spacing=1.2e-3", "solver.h_max=0.0"]
     outs = {
-        "target3d_40mm": _run("target3d_40mm", TARGET_3D, [], plot_only),
-        "target3d_80mm": _run("target3d_80mm", TARGET_3D, STANDOFF_80_3D, plot_only),
+        "target3d_0.67mm_40mm": _run("target3d_0.67mm_40mm", TARGET_3D, [], plot_only),
+        "target3d_0.67mm_80mm": _run("target3d_0.67mm_80mm", TARGET_3D, STANDOFF_80_3D, plot_only),
+        # as shipped without the h cap: failed at 63.1 us (h_runaway)
         "target3d_40mm_liner_0.67mm": _run(
-            "target3d_40mm_liner_0.67mm", TARGET_3D, ["bodies.1.spacing=6.67e-4"], plot_only
+            "target3d_40mm_liner_0.67mm", TARGET_3D, ["solver.h_max=0.0"], plot_only
         ),
+        "target3d_40mm": _run("target3d_40mm", TARGET_3D, coarse, plot_only),
+        "target3d_80mm": _run("target3d_80mm", TARGET_3D, coarse + STANDOFF_80_3D, plot_only),
         "target3d_40mm_no_strength": _run(
             "target3d_40mm_no_strength",
             TARGET_3D,
-            ['materials.steel.strength.model="none"'],
+            coarse + ['materials.steel.strength.model="none"'],
             plot_only,
         ),
     }
-    # the 40 and 80 mm runs were made to 80 us and failed at 77.6 and 79.4 us (h_runaway of
-    # a product particle in the cavity; the case ships to 75 us), the refined one at 63.1 us:
-    # all at 60 us
+    # the 1.2 mm runs without the cap were made to 80 us and failed at 77.6 and 79.4 us, the
+    # 0.67 mm one at 63.1 us (h_runaway of a product particle in the cavity): all at 60 us,
+    # and those that reached it at 75 us
     rows = [_target_row(n, o, at=60e-6) for n, o in outs.items()]
+    rows += [
+        _target_row(n, o, at=75e-6)
+        for n, o in outs.items()
+        if run_metrics(o)["penetration"]["history"][-1]["time"] > 74.9e-6
+    ]
     _write(DATA / "lined_charge_target_3d.csv", rows)
-    _figure_target(outs, FIGURES / "lined_charge_target_3d.png", "target3d_40mm",
+    _figure_target(outs, FIGURES / "lined_charge_target_3d.png", "target3d_0.67mm_40mm",
                    (30.0, 50.0, 75.0))  # fmt: skip
 
 
@@ -477,7 +517,7 @@ def _figure_layout(png: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    choices = ["rz", "quarter", "target", "target_3d", "rod", "liner", "collapse", "spray"]
+    choices = ["rz", "quarter", "mixed", "target", "target_3d", "rod", "liner", "collapse", "spray"]
     parser.add_argument("parts", nargs="*", default=["rz"], choices=choices)
     parser.add_argument("--plot-only", action="store_true")
     args = parser.parse_args()
@@ -486,6 +526,7 @@ def main() -> None:
         parts = {
             "rz": rz,
             "quarter": quarter,
+            "mixed": mixed,
             "target": target,
             "target_3d": target_3d,
             "rod": rod,
