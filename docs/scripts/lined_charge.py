@@ -182,17 +182,13 @@ MIXED = ["bodies.0.spacing=2.4e-3", "bodies.1.spacing=6.67e-4"]
 def mixed(plot_only: bool) -> None:
     """r-z against the 3D quarter at the 3D target case's spacings, at 40 us: the 3D jet from
     the 80 mm target run (run target_3d first), before the jet reaches that target."""
-    from fvsph_cli.analysis.jet import Liner, jet_metrics
-
     outs = {"target3d_0.67mm_80mm": RUNS / "target3d_0.67mm_80mm"}
     for method in ("standard", "fvsph"):
         name = f"rz_mixed_2.4_0.67_{method}"
         outs[name] = _run(name, RZ, MIXED + [f'solver.method="{method}"'], plot_only)
     rows = []
     for name, out in outs.items():
-        case, snaps = load_run(out)
-        snap = min(snaps, key=lambda s: abs(s["time"] - 40e-6))
-        m = jet_metrics(snap, Liner(case), float(case["analysis"]["jet_cutoff"]))
+        m = _jet_metrics_at(out, 40e-6)
         rows.append({"run": name, "time_us": m["time"] * 1e6, "tip_speed": m["tip_speed"],
                      "front_speed": m["front_speed"], "jet_mass_g": m["jet_mass"] * 1e3,
                      "jet_kinetic_energy_kJ": m["jet_kinetic_energy"] / 1e3,
@@ -272,13 +268,18 @@ def target(plot_only: bool) -> None:
     _figure_target(outs, FIGURES / "lined_charge_target.png")
 
 
-def _jet_at(name: str, out: Path, time: float) -> dict:
-    """The jet of the snapshot at `time`, with each element's jet speed."""
+def _jet_metrics_at(out: Path, time: float) -> dict:
+    """analysis/jet.py's metrics of the run's snapshot nearest `time` (s)."""
     from fvsph_cli.analysis.jet import Liner, jet_metrics
 
     case, snaps = load_run(out)
     snap = min(snaps, key=lambda s: abs(s["time"] - time))
-    m = jet_metrics(snap, Liner(case), float(case["analysis"]["jet_cutoff"]))
+    return jet_metrics(snap, Liner(case), float(case["analysis"]["jet_cutoff"]))
+
+
+def _jet_at(name: str, out: Path, time: float) -> dict:
+    """The jet of the snapshot at `time`, with each element's jet speed."""
+    m = _jet_metrics_at(out, time)
     row = {"run": name, "time_us": m["time"] * 1e6, "tip_speed": m["tip_speed"],
            "tip_position_mm": m["tip_position"] * 1e3, "jet_mass_g": m["jet_mass"] * 1e3,
            "jet_kinetic_energy_kJ": m["jet_kinetic_energy"] / 1e3,
