@@ -22,26 +22,30 @@ def sigma(dim: int) -> float:
     return 1.0 / math.pi
 
 
+# The shape functions compute both pieces and select, so that the compiled code has no
+# branch: the pair loops meet q < 1 and q >= 1 in no predictable order, and a mispredicted
+# branch cost more than the whole kernel (measured: 13 ns against 2.8 ns per dW/dr). The
+# values are bit for bit those of the piecewise form.
+
+
 @njit(cache=True)
 def shape_f(q: float) -> float:
     """Dimensionless kernel shape f(q)."""
-    if q < 1.0:
-        return 1.0 - 1.5 * q * q + 0.75 * q * q * q
-    if q < 2.0:
-        t = 2.0 - q
-        return 0.25 * t * t * t
-    return 0.0
+    inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q
+    t = 2.0 - q
+    outer = 0.25 * t * t * t
+    value = inner if q < 1.0 else outer
+    return value if q < 2.0 else 0.0
 
 
 @njit(cache=True)
 def shape_df(q: float) -> float:
     """f'(q)."""
-    if q < 1.0:
-        return -3.0 * q + 2.25 * q * q
-    if q < 2.0:
-        t = 2.0 - q
-        return -0.75 * t * t
-    return 0.0
+    inner = -3.0 * q + 2.25 * q * q
+    t = 2.0 - q
+    outer = -0.75 * t * t
+    value = inner if q < 1.0 else outer
+    return value if q < 2.0 else 0.0
 
 
 @njit(cache=True)
@@ -73,9 +77,8 @@ def shape_df_flat(q: float) -> float:
     spacings the nearest neighbours sit at q = 2/3, so a few per cent of compression along
     one axis puts them where the plain spline's repulsion falls: they pair up
     (docs/solids.md: the cantilever plate)."""
-    if q < FLAT_BELOW:
-        return -1.0
-    return shape_df(q)
+    df = shape_df(q)
+    return -1.0 if q < FLAT_BELOW else df
 
 
 @njit(cache=True)

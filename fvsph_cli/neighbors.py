@@ -150,10 +150,9 @@ def _query(q0, q1, q2, h_q, skip, code_base, xs, hs, n, n_leaves, node_lo, node_
                 d1 = q1 - xs[j, 1]
                 d2 = q2 - xs[j, 2]
                 rad = SUPPORT * max(h_q, hs[j])
-                if d0 * d0 + d1 * d1 + d2 * d2 < rad * rad:
-                    if count < cap:
-                        out[count] = code_base + j
-                    count += 1
+                if count < cap:  # branch-free, as in _test_leaves
+                    out[count] = code_base + j
+                count += d0 * d0 + d1 * d1 + d2 * d2 < rad * rad
         while node & 1:  # a right child: its parent's subtree is done
             node >>= 1
         if node == 0:
@@ -185,10 +184,179 @@ def image_point(x0, x1, x2, t, rot, shift):
     return out[0], out[1], out[2]
 
 
+@njit(cache=True)
+def _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi):
+    """Squared distance between a box and a node's box (0 where they overlap)."""
+    d2 = 0.0
+    lo = (lo0, lo1, lo2)
+    hi = (hi0, hi1, hi2)
+    for a in range(3):
+        gap = max(node_lo[node, a] - hi[a], lo[a] - node_hi[node, a], 0.0)
+        d2 += gap * gap
+    return d2
+
+
+@njit(cache=True)
+def _image_box(me, t, rot, shift, node_lo, node_hi):
+    """The box around the image of node me's box under mirror image t (its 8 corners' images;
+    t = 0, the identity: the box itself)."""
+    lo = [np.inf, np.inf, np.inf]
+    hi = [-np.inf, -np.inf, -np.inf]
+    for corner in range(8 if t else 1):
+        c0 = node_hi[me, 0] if corner & 1 else node_lo[me, 0]
+        c1 = node_hi[me, 1] if corner & 2 else node_lo[me, 1]
+        c2 = node_hi[me, 2] if corner & 4 else node_lo[me, 2]
+        if t:
+            c0, c1, c2 = image_point(c0, c1, c2, t, rot, shift)
+        q = (c0, c1, c2)
+        for a in range(3):
+            lo[a] = min(lo[a], q[a])
+            hi[a] = max(hi[a], q[a])
+    if t == 0:
+        for a in range(3):
+            hi[a] = node_hi[me, a]
+    return lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]
+
+
+@njit(cache=True)
+def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
+                 node_hi, node_hmax, rot, shift, scratch, counts, cap):  # fmt: skip
+    """Append to the list of each of the group's particles [first_i, last_i) its neighbours
+    among the particles of the candidate leaves (node numbers, in increasing order): each
+    leaf's box first, against the particle, then the leaf's particles one by one. t = 0: the
+    reals (code j, i itself skipped); t > 0: the neighbours of i's image under mirror image
+    t (code t n + j), for the particles with near[i - first_i] only."""
+    code_base = t * n
+    for i in range(first_i, last_i):
+        if t:
+            if not near[i - first_i]:
+                continue
+            q0, q1, q2 = image_point(xs[i, 0], xs[i, 1], xs[i, 2], t, rot, shift)
+            skip = -1
+        else:
+            q0 = xs[i, 0]
+            q1 = xs[i, 1]
+            q2 = xs[i, 2]
+            skip = i
+        h_q = hs[i]
+        c = counts[i]
+        for k in range(n_found):
+            node = leaves[k]
+            reach = SUPPORT * max(h_q, node_hmax[node])
+            if not _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
+                continue
+            first = (node - n_leaves) * LEAF_SIZE
+            for j in range(first, min(first + LEAF_SIZE, n)):
+                if j == skip:
+                    continue
+                d0 = q0 - xs[j, 0]
+                d1 = q1 - xs[j, 1]
+                d2 = q2 - xs[j, 2]
+                rad = SUPPORT * max(h_q, hs[j])
+                # branch-free: write j, keep it by advancing c (the test is unpredictable)
+                if c < cap:
+                    scratch[i, c] = code_base + j
+                c += d0 * d0 + d1 * d1 + d2 * d2 < rad * rad
+        counts[i] = c
+
+
+@njit(cache=True)
+def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, node_hmax,
+                 rot, shift, leaves, scratch, counts, cap):  # fmt: skip
+    """The neighbours of every particle of one group (the node `level` above the leaves,
+    2^level leaves), or of their images under mirror image t, by one tree walk for the whole
+    group: a node is entered if its box lies within 2 max(h_max(group), h_max(node)) of the
+    group's box (or its image's: no pair of the two can be nearer); the leaves reached are
+    collected in `leaves` (tested, by `_test_leaves`, when it is full and at the end). The
+    walk visits leaves in increasing particle order, so each list comes out as `_query`'s:
+    the same pairs in the same order."""
+    me = (n_leaves >> level) + group
+    first_i = (group << level) * LEAF_SIZE
+    last_i = min(first_i + (LEAF_SIZE << level), n)
+    lo0, lo1, lo2, hi0, hi1, hi2 = _image_box(me, t, rot, shift, node_lo, node_hi)
+    h_group = node_hmax[me]
+    room = leaves.shape[0]
+    n_found = 0
+    node = 1
+    while True:
+        reach = SUPPORT * max(h_group, node_hmax[node])
+        if _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi) < reach * reach:
+            if node < n_leaves:
+                node = 2 * node
+                continue
+            if n_found == room:
+                _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
+                             node_lo, node_hi, node_hmax, rot, shift, scratch, counts,
+                             cap)  # fmt: skip
+                n_found = 0
+            leaves[n_found] = node
+            n_found += 1
+        while node & 1:  # a right child: its parent's subtree is done
+            node >>= 1
+        if node == 0:
+            break
+        node += 1
+    _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
+                 node_hi, node_hmax, rot, shift, scratch, counts, cap)  # fmt: skip
+
+
+GROUP_LEVEL = 1  # a search group: 2^GROUP_LEVEL leaves (16 particles) share one tree walk
+GROUP_BLOCK = 64  # groups per parallel task (one candidate-leaf buffer each)
+LEAF_ROOM = 512  # candidate leaves a group collects before testing them
+
+
 @njit(cache=True, parallel=True)
 def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offsets, rot, shift,
-                 ok, cap, scratch, counts):  # fmt: skip
+                 ok, cap, scratch, counts, leaf_room=LEAF_ROOM):  # fmt: skip
     """Neighbour codes of every sorted real i into scratch[i, :cap]; counts[i] may exceed cap
+    (then the caller enlarges cap and calls again). Code j < n: real j; code t n + s: the image
+    of real s under mirror image t (bit b of t reflects across plane b: normals[b] . x =
+    offsets[b]; x -> rot[t] x + shift[t]; ok[t] = 0: no such image). One tree walk per group
+    of 16 particles for the reals and one per mirror image that some particle of the group is
+    near (`_group_query`; only planes within reach of i are queried: every particle lies on
+    the material side of every plane). `leaf_room`: the candidate leaves a group collects
+    before testing them (a test makes it small)."""
+    n_images = ok.shape[0]
+    reach_all = SUPPORT * node_hmax[1]
+    level = min(GROUP_LEVEL, int(np.log2(n_leaves)))
+    group_size = LEAF_SIZE << level
+    n_groups = (n + group_size - 1) // group_size
+    n_blocks = (n_groups + GROUP_BLOCK - 1) // GROUP_BLOCK
+    for block in prange(n_blocks):
+        leaves = np.empty(leaf_room, np.int64)
+        near = np.empty(group_size, np.bool_)
+        for group in range(block * GROUP_BLOCK, min((block + 1) * GROUP_BLOCK, n_groups)):
+            first_i = group * group_size
+            last_i = min(first_i + group_size, n)
+            for i in range(first_i, last_i):
+                counts[i] = 0
+            _group_query(group, level, 0, near, xs, hs, n, n_leaves, node_lo, node_hi,
+                         node_hmax, rot, shift, leaves, scratch, counts, cap)  # fmt: skip
+            for t in range(1, n_images):
+                if ok[t] == 0:
+                    continue
+                any_near = False
+                for i in range(first_i, last_i):
+                    reach_i = max(SUPPORT * hs[i], reach_all)
+                    near[i - first_i] = _image_near(xs[i, 0], xs[i, 1], xs[i, 2], t, normals,
+                                                    offsets, reach_i)  # fmt: skip
+                    any_near |= near[i - first_i]
+                if any_near:
+                    _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi,
+                                 node_hmax, rot, shift, leaves, scratch, counts,
+                                 cap)  # fmt: skip
+    worst = 0
+    for i in range(n):
+        worst = max(worst, counts[i])
+    return worst
+
+
+@njit(cache=True, parallel=True)
+def gather_pairs_per_particle(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals,
+                              offsets, rot, shift, ok, cap, scratch, counts):  # fmt: skip
+    """`gather_pairs` with one tree walk per particle and per image (the search before the
+    walk per group; the reference its test compares with). Neighbour codes of every sorted
+    real i into scratch[i, :cap]; counts[i] may exceed cap
     (then the caller enlarges cap and calls again). Code j < n: real j; code t n + s: the image
     of real s under mirror image t (bit b of t reflects across plane b: normals[b] . x =
     offsets[b]; x -> rot[t] x + shift[t]; ok[t] = 0: no such image). Only planes within reach

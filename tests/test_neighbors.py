@@ -41,3 +41,96 @@ def test_pairs_use_the_larger_h():
     h = np.array([1.0, 0.5])  # 1.5 < 2 max(h) = 2 but > 2 * 0.5
     start, idx = find_neighbors(x, h, 2, 2, 1)
     assert list(idx) == [1, 0]
+
+
+def _sorted_tree(x, h, dim):
+    from fvsph_cli.neighbors import (
+        RADIX_BUCKETS,
+        build_tree,
+        morton_keys,
+        radix_argsort,
+        tree_leaves,
+    )
+
+    n = x.shape[0]
+    keys, perm = np.empty(n, np.int64), np.empty(n, np.int64)
+    morton_keys(x, n, dim, keys)
+    radix_argsort(keys, n, perm, np.empty(n, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64))
+    xs, hs = x[perm].copy(), h[perm].copy()
+    leaves = tree_leaves(n)
+    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
+    build_tree(xs, hs, n, leaves, lo, hi, hmax)
+    return xs, hs, leaves, lo, hi, hmax
+
+
+# (dimension, particles, symmetry planes, walls): one leaf, a part-filled group, many
+# groups, two symmetry planes (four images), a tilted wall (an image whose box is not the
+# box's mirror) with a symmetry plane normal to it
+LAYOUTS = [
+    (3, 5, ("x",), ()),
+    (2, 37, ("x", "y"), ()),
+    (3, 3001, ("x", "y"), ()),
+    (2, 2000, ("x",), (((0.0, -0.3, 0.0), (0.0, 0.6, 0.8)),)),
+    (3, 1999, ("x",), (((0.0, 0.0, -0.2), (0.0, 0.6, 0.8)),)),
+]
+
+
+@pytest.mark.parametrize(("dim", "n", "symmetry", "walls"), LAYOUTS)
+def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetry, walls):
+    """The search with one tree walk per group of particles (and per image a group is near)
+    finds every list of the walk per particle, in the same order: the results are bit for
+    bit those of the older search. h spread 30-fold; with a candidate buffer of 3 leaves as
+    well, which every group fills and tests in the middle of its walk."""
+    from fvsph_cli.geometry.domain import Geometry
+    from fvsph_cli.neighbors import gather_pairs, gather_pairs_per_particle
+
+    rng = np.random.default_rng(n)
+    x = np.zeros((n, 3))
+    x[:, :dim] = rng.random((n, dim))
+    if walls:  # keep every particle on the material side of the wall
+        point, normal = (np.array(v) for v in walls[0])
+        side = (x - point) @ normal
+        x[side < 0] -= 2.0 * np.outer(side[side < 0], normal)
+        x[:, dim:] = 0.0
+        x = x[(x - point) @ normal >= 0]
+        n = x.shape[0]
+    spacing = n ** (-1.0 / dim)
+    h = spacing * (0.6 + 30.0 * rng.random(n) ** 8)
+    geometry = Geometry(dim, symmetry, walls=walls)
+    normals, offsets = geometry.planes
+    rot, shift, ok = geometry.images()
+    xs, hs, leaves, lo, hi, hmax = _sorted_tree(x, h, dim)
+    cap = n * ok.shape[0]
+    got, got_counts = np.zeros((n, cap), np.int32), np.zeros(n, np.int64)
+    want, want_counts = np.zeros((n, cap), np.int32), np.zeros(n, np.int64)
+    args = (xs, hs, n, leaves, lo, hi, hmax, normals, offsets, rot, shift, ok, cap)
+    worst = gather_pairs_per_particle(*args, want, want_counts)
+    assert np.any(want >= n)  # some images found: the test is not vacuous
+    for leaf_room in (512, 3):
+        got[:], got_counts[:] = -1, 0
+        assert gather_pairs(*args, got, got_counts, leaf_room) == worst
+        assert np.array_equal(got_counts, want_counts)
+        for i in range(n):
+            assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i
+
+
+def test_walk_per_group_counts_past_a_full_scratch():
+    """A list longer than the scratch's room is counted on (the caller enlarges it): the
+    first `cap` entries are the list's first ones."""
+    from fvsph_cli.neighbors import gather_pairs, gather_pairs_per_particle
+
+    rng = np.random.default_rng(3)
+    n = 500
+    x = rng.random((n, 3))
+    h = np.full(n, 0.15)
+    xs, hs, leaves, lo, hi, hmax = _sorted_tree(x, h, 3)
+    none = (np.zeros((0, 3)), np.zeros(0), np.zeros((1, 3, 3)), np.zeros((1, 3)))
+    ok = np.ones(1, np.int64)
+    full, counts = np.zeros((n, n), np.int32), np.zeros(n, np.int64)
+    gather_pairs_per_particle(xs, hs, n, leaves, lo, hi, hmax, *none, ok, n, full, counts)
+    cap = 10
+    short, short_counts = np.zeros((n, cap), np.int32), np.zeros(n, np.int64)
+    worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, *none, ok, cap, short, short_counts)
+    assert worst == counts.max() > cap
+    assert np.array_equal(short_counts, counts)
+    assert np.array_equal(short, full[:, :cap])

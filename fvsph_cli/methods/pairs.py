@@ -52,11 +52,12 @@ def fill_value(n, arr, value):
 
 @njit(cache=True)
 def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
-    """Monaghan (1992) artificial viscosity Pi_ij and mu_ij, for approaching pairs only."""
-    if vr >= 0.0:
-        return 0.0, 0.0
+    """Monaghan (1992) artificial viscosity Pi_ij and mu_ij, for approaching pairs only
+    (computed for every pair and selected: no branch, see kernels.py)."""
     mu = h_ij * vr / (r2 + 0.01 * h_ij * h_ij)
-    return (-alpha * c_ij * mu + beta * mu * mu) / rho_ij, mu
+    pi = (-alpha * c_ij * mu + beta * mu * mu) / rho_ij
+    approaching = vr < 0.0
+    return (pi if approaching else 0.0), (mu if approaching else 0.0)
 
 
 @njit(cache=True, parallel=True)
