@@ -23,11 +23,15 @@ PHASES = {  # module -> functions timed there (module globals, so that callers s
         "build_tree",
         "gather_pairs",
         "number_ghosts",
-        "compact_pairs",
+        "pack_rows",
+        "ghost_indices",
         "scatter_rates",
         "fill_ghosts",
     ),  # fmt: skip
     "fvsph_cli.methods.pairs": ("continuity_pass", "force_pass", "copy_to_ghosts"),
+    "fvsph_cli.methods.rings": ("ring_areas", "ring_force_pass", "curvilinear_terms"),
+    "fvsph_cli.eos.jwl": ("update",),
+    "fvsph_cli.burn": ("update_burn",),
     "fvsph_cli.methods.fvsph": ("close_consistent",),
 }
 TIMES: dict[str, list[float]] = defaultdict(list)

@@ -220,12 +220,13 @@ def _image_box(me, t, rot, shift, node_lo, node_hi):
 
 @njit(cache=True)
 def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
-                 node_hi, node_hmax, rot, shift, scratch, counts, cap):  # fmt: skip
+                 node_hi, node_hmax, rot, shift, scratch, row0, counts, cap):  # fmt: skip
     """Append to the list of each of the group's particles [first_i, last_i) its neighbours
     among the particles of the candidate leaves (node numbers, in increasing order): each
     leaf's box first, against the particle, then the leaf's particles one by one. t = 0: the
     reals (code j, i itself skipped); t > 0: the neighbours of i's image under mirror image
-    t (code t n + j), for the particles with near[i - first_i] only."""
+    t (code t n + j), for the particles with near[i - first_i] only. Particle i's list is
+    scratch row i - row0."""
     code_base = t * n
     for i in range(first_i, last_i):
         if t:
@@ -255,14 +256,14 @@ def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
                 rad = SUPPORT * max(h_q, hs[j])
                 # branch-free: write j, keep it by advancing c (the test is unpredictable)
                 if c < cap:
-                    scratch[i, c] = code_base + j
+                    scratch[i - row0, c] = code_base + j
                 c += d0 * d0 + d1 * d1 + d2 * d2 < rad * rad
         counts[i] = c
 
 
 @njit(cache=True)
 def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, node_hmax,
-                 rot, shift, leaves, scratch, counts, cap):  # fmt: skip
+                 rot, shift, leaves, scratch, row0, counts, cap):  # fmt: skip
     """The neighbours of every particle of one group (the node `level` above the leaves,
     2^level leaves), or of their images under mirror image t, by one tree walk for the whole
     group: a node is entered if its box lies within 2 max(h_max(group), h_max(node)) of the
@@ -286,7 +287,7 @@ def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, n
                 continue
             if n_found == room:
                 _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
-                             node_lo, node_hi, node_hmax, rot, shift, scratch, counts,
+                             node_lo, node_hi, node_hmax, rot, shift, scratch, row0, counts,
                              cap)  # fmt: skip
                 n_found = 0
             leaves[n_found] = node
@@ -297,7 +298,7 @@ def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, n
             break
         node += 1
     _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
-                 node_hi, node_hmax, rot, shift, scratch, counts, cap)  # fmt: skip
+                 node_hi, node_hmax, rot, shift, scratch, row0, counts, cap)  # fmt: skip
 
 
 GROUP_LEVEL = 1  # a search group: 2^GROUP_LEVEL leaves (16 particles) share one tree walk
@@ -307,10 +308,11 @@ LEAF_ROOM = 512  # candidate leaves a group collects before testing them
 
 @njit(cache=True, parallel=True)
 def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offsets, rot, shift,
-                 ok, cap, scratch, counts, leaf_room=LEAF_ROOM):  # fmt: skip
-    """Neighbour codes of every sorted real i into scratch[i, :cap]; counts[i] may exceed cap
-    (then the caller enlarges cap and calls again). Code j < n: real j; code t n + s: the image
-    of real s under mirror image t (bit b of t reflects across plane b: normals[b] . x =
+                 ok, cap, scratch, counts, leaf_room=LEAF_ROOM, first=0, last=-1):  # fmt: skip
+    """Neighbour codes of the sorted reals i in [first, last) (last = -1: n; first a multiple
+    of the group size) into scratch[i - first, :cap]; counts[i] may exceed cap (then the caller
+    enlarges cap and calls again); returns the longest. Code j < n: real j; code t n + s: the
+    image of real s under mirror image t (bit b of t reflects across plane b: normals[b] . x =
     offsets[b]; x -> rot[t] x + shift[t]; ok[t] = 0: no such image). One tree walk per group
     of 16 particles for the reals and one per mirror image that some particle of the group is
     near (`_group_query`; only planes within reach of i are queried: every particle lies on
@@ -320,18 +322,21 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
     reach_all = SUPPORT * node_hmax[1]
     level = min(GROUP_LEVEL, int(np.log2(n_leaves)))
     group_size = LEAF_SIZE << level
-    n_groups = (n + group_size - 1) // group_size
-    n_blocks = (n_groups + GROUP_BLOCK - 1) // GROUP_BLOCK
+    last = n if last < 0 else last
+    first_group = first // group_size
+    n_groups = (last + group_size - 1) // group_size
+    n_blocks = (n_groups - first_group + GROUP_BLOCK - 1) // GROUP_BLOCK
     for block in prange(n_blocks):
         leaves = np.empty(leaf_room, np.int64)
         near = np.empty(group_size, np.bool_)
-        for group in range(block * GROUP_BLOCK, min((block + 1) * GROUP_BLOCK, n_groups)):
+        lo_group = first_group + block * GROUP_BLOCK
+        for group in range(lo_group, min(lo_group + GROUP_BLOCK, n_groups)):
             first_i = group * group_size
             last_i = min(first_i + group_size, n)
             for i in range(first_i, last_i):
                 counts[i] = 0
             _group_query(group, level, 0, near, xs, hs, n, n_leaves, node_lo, node_hi,
-                         node_hmax, rot, shift, leaves, scratch, counts, cap)  # fmt: skip
+                         node_hmax, rot, shift, leaves, scratch, first, counts, cap)  # fmt: skip
             for t in range(1, n_images):
                 if ok[t] == 0:
                     continue
@@ -343,10 +348,10 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
                     any_near |= near[i - first_i]
                 if any_near:
                     _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi,
-                                 node_hmax, rot, shift, leaves, scratch, counts,
+                                 node_hmax, rot, shift, leaves, scratch, first, counts,
                                  cap)  # fmt: skip
     worst = 0
-    for i in range(n):
+    for i in range(first, last):
         worst = max(worst, counts[i])
     return worst
 
@@ -381,18 +386,41 @@ def gather_pairs_per_particle(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, 
     return worst
 
 
+def pack_rows(first, last, scratch, counts, start, idx):
+    """Append the codes of the lists of [first, last) (scratch row i - first) to the CSR
+    arrays: start[first] is set, start[first + 1 : last + 1] and idx from there are filled."""
+    _offsets(first, last, counts, start)
+    _copy_rows(first, last, scratch, counts, start, idx)
+
+
+@njit(cache=True)
+def _offsets(first, last, counts, start):
+    for i in range(first, last):
+        start[i + 1] = start[i] + counts[i]
+
+
 @njit(cache=True, parallel=True)
-def number_ghosts(n, n_images, scratch, counts, ghost_id, ghost_src, ghost_refl):
-    """Give every image some real particle needs a ghost index, ordered by reflection then
-    source; returns the ghost count. ghost_id[(t - 1) n + s] is the index of image (t, s)."""
+def _copy_rows(first, last, scratch, counts, start, idx):
+    for i in prange(first, last):
+        s = start[i]
+        row = scratch[i - first]
+        for k in range(counts[i]):
+            idx[s + k] = row[k]
+
+
+@njit(cache=True, parallel=True)
+def number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl):
+    """Give every image some real particle's list holds (codes in the CSR idx) a ghost index,
+    ordered by reflection then source; returns the ghost count. ghost_id[(t - 1) n + s] is
+    the index of image (t, s)."""
     m = (n_images - 1) * n
     for c in range(m):
         ghost_id[c] = -1
     if m == 0:
         return 0
     for i in prange(n):
-        for k in range(counts[i]):
-            code = scratch[i, k]
+        for k in range(start[i], start[i + 1]):
+            code = idx[k]
             if code >= n:
                 ghost_id[code - n] = 0  # many threads may mark the same image: same value
     g = 0
@@ -406,13 +434,10 @@ def number_ghosts(n, n_images, scratch, counts, ghost_id, ghost_src, ghost_refl)
 
 
 @njit(cache=True, parallel=True)
-def compact_pairs(n, scratch, counts, ghost_id, start, idx):
-    """CSR lists from the scratch codes; images become n + their ghost index."""
-    start[0] = 0
-    for i in range(n):
-        start[i + 1] = start[i] + counts[i]
+def ghost_indices(n, start, idx, ghost_id):
+    """The CSR codes of images become n + their ghost index, in place."""
     for i in prange(n):
-        s = start[i]
-        for k in range(counts[i]):
-            code = scratch[i, k]
-            idx[s + k] = code if code < n else n + ghost_id[code - n]
+        for k in range(start[i], start[i + 1]):
+            code = idx[k]
+            if code >= n:
+                idx[k] = n + ghost_id[code - n]

@@ -63,6 +63,13 @@ def balance(initial: dict, final: dict) -> dict:
     }
 
 
+def solver_bytes(state: State, evaluator) -> int:
+    """Bytes of the state's arrays and the evaluator's buffers (the solver's memory; the
+    interpreter, NumPy, Numba and LLVM come on top: about 180 MB for the 1D slab)."""
+    arrays = sum(a.nbytes for a in vars(state).values() if isinstance(a, np.ndarray))
+    return arrays + evaluator.ws.nbytes
+
+
 def available_memory() -> int:
     """Bytes of physical memory available now (total memory where that is unknown)."""
     try:
@@ -297,6 +304,8 @@ def _execute(
         "plastic_particle_steps": run.evaluate.yielded,
         "failed_particles": int(state.damage.sum()) if state.solid else 0,
         "resumed": resume is not None,
+        # the solver's arrays at the end (its buffers only grow: their peak), per particle
+        "solver_bytes_per_particle": solver_bytes(state, run.evaluate) / max(state.n, 1),
         "threads": _threads(),
         "version": __version__,
         "host": platform.node(),

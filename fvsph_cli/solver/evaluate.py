@@ -25,12 +25,14 @@ from fvsph_cli.methods import method_for
 from fvsph_cli.methods.pairs import free_surface, summed_density_pass
 from fvsph_cli.methods.rings import RING_F_MAX, curvilinear_terms, ring_areas
 from fvsph_cli.neighbors import (
+    LEAF_ROOM,
     RADIX_BUCKETS,
     build_tree,
-    compact_pairs,
     gather_pairs,
+    ghost_indices,
     morton_keys,
     number_ghosts,
+    pack_rows,
     radix_argsort,
     tree_leaves,
 )
@@ -56,6 +58,11 @@ CORE_RATES = ("acc", "drho", "du", "dh")  # scattered by scatter_rates (dh from 
 # solver.free_surface = "normalised": its divergence, Shepard sums and moment scratch
 FREE_SURFACE_WORK = ("divv_norm", "shepard", ("moments", 18))
 FIRST_CAP = 32  # initial room per particle in the neighbour scratch; grows to the largest list
+# the search fills the scratch for this many particles at a time and packs it into the CSR
+# lists: the scratch holds a chunk's longest list for each, not all n particles' (2.8 of the
+# 4.2 KiB per particle of the 3D quarter charge at its end, before); a multiple of 16, the
+# search group
+SEARCH_CHUNK = 4096
 NEIGHBOUR_RUNAWAY = 50  # a list this many times the kernel's nominal count: h_runaway ...
 
 
@@ -276,27 +283,50 @@ class Evaluator:
         hi = ws.get("node_hi", 2 * leaves, width=3)
         hmax = ws.get("node_hmax", 2 * leaves)
         build_tree(xs, hs, n, leaves, lo, hi, hmax)
+        self.cap_at_start = self.cap
         counts = ws.get("nb_counts", n, np.int64)
-        while True:
-            scratch = ws.get("nb_scratch", n, np.int32, width=self.cap)
-            worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, self.normals, self.offsets,
-                                 self.rot, self.shift, self.image_ok, self.cap, scratch,
-                                 counts)  # fmt: skip
-            if worst <= self.cap:
-                break
-            if worst > max(self.neighbour_limit, SCRATCH_BYTES // (4 * n)):
-                raise self._runaway(worst, counts[:n], hs, perm, state)
-            self.cap = int(1.2 * worst) + 8
+        start = ws.get("nb_start", n + 1, np.int64)
+        start[0] = 0
+        idx = ws.get("nb_idx", 0, np.int32)
+        for first in range(0, n, SEARCH_CHUNK):
+            last = min(first + SEARCH_CHUNK, n)
+            scratch = self._search_chunk(xs, hs, n, leaves, lo, hi, hmax, counts, first, last,
+                                         perm, state)  # fmt: skip
+            total = int(start[first] + counts[first:last].sum())
+            idx = ws.grow("nb_idx", total, int(start[first]), np.int32)
+            pack_rows(first, last, scratch, counts, start, idx)
         n_images = self.image_ok.shape[0]
         n_codes = (n_images - 1) * n
         ghost_id = ws.get("ghost_id", n_codes, np.int64)
         ghost_src = ws.get("ghost_src", n_codes, np.int64)
         ghost_refl = ws.get("ghost_refl", n_codes, np.int64)
-        n_ghost = number_ghosts(n, n_images, scratch, counts, ghost_id, ghost_src, ghost_refl)
-        start = ws.get("nb_start", n + 1, np.int64)
-        idx = ws.get("nb_idx", int(counts.sum()), np.int32)
-        compact_pairs(n, scratch, counts, ghost_id, start, idx)
+        idx = idx[: int(start[n])]
+        n_ghost = number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl)
+        if n_ghost:
+            ghost_indices(n, start, idx, ghost_id)
         return (start, idx), ghost_src[:n_ghost], ghost_refl[:n_ghost]
+
+    def _search_chunk(self, xs, hs, n, leaves, lo, hi, hmax, counts, first, last, perm, state):
+        """The scratch rows of the lists of [first, last), grown until the longest fits.
+        Raises Failure("h_runaway") when a list is longer than the room the evaluation
+        started with and than `neighbour_limit` and the n x longest list scratch a quarter of
+        the memory would allow (the search's bound before it went by chunks: the same runs
+        fail, naming the same particle)."""
+        limit = max(self.neighbour_limit, SCRATCH_BYTES // (4 * n))
+        while True:
+            scratch = self.ws.get("nb_scratch", last - first, np.int32, width=self.cap)
+            worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, self.normals, self.offsets,
+                                 self.rot, self.shift, self.image_ok, self.cap, scratch, counts,
+                                 LEAF_ROOM, first, last)  # fmt: skip
+            if worst > limit and worst > self.cap_at_start:
+                for rest in range(last, n, SEARCH_CHUNK):  # every count, for the report
+                    gather_pairs(xs, hs, n, leaves, lo, hi, hmax, self.normals, self.offsets,
+                                 self.rot, self.shift, self.image_ok, self.cap, scratch, counts,
+                                 LEAF_ROOM, rest, min(rest + SEARCH_CHUNK, n))  # fmt: skip
+                raise self._runaway(int(counts[:n].max()), counts[:n], hs, perm, state)
+            if worst <= self.cap:
+                return scratch
+            self.cap = int(1.2 * worst) + 8
 
     def _runaway(self, worst: int, counts, hs, perm, state: State) -> Failure:
         k = int(np.argmax(counts))

@@ -22,6 +22,18 @@ class Workspace:
             self.allocations += 1
         return buf[:rows]
 
+    def grow(self, name: str, rows: int, keep: int, dtype=np.float64) -> np.ndarray:
+        """Buffer `name` (1D) with room for `rows`, its first `keep` entries kept."""
+        buf = self._buffers.get(name)
+        if buf is not None and buf.shape[0] >= rows and buf.dtype == dtype and buf.ndim == 1:
+            return buf[:rows]
+        new = np.empty(max(rows, int(GROWTH * rows) + 16), dtype)
+        if buf is not None and keep:
+            new[:keep] = buf[:keep]
+        self._buffers[name] = new
+        self.allocations += 1
+        return new[:rows]
+
     @property
     def nbytes(self) -> int:
         return sum(b.nbytes for b in self._buffers.values())

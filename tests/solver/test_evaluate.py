@@ -72,3 +72,52 @@ def test_no_buffer_is_allocated_once_warm():
         leapfrog_step(state, dt, ev)
     assert ev.ws.allocations == allocations
     assert ev.ws.nbytes == nbytes
+
+
+@pytest.mark.parametrize("chunk", [16, 48])
+def test_search_by_chunks_gives_the_lists_of_one_pass(monkeypatch, chunk):
+    """The search fills its scratch a chunk of particles at a time (SEARCH_CHUNK) and packs
+    it into the CSR lists: the lists, ghosts and rates are those of one chunk for all, and
+    the scratch is a chunk's rows, not n."""
+    from fvsph_cli.solver import evaluate
+
+    case, state = _sedov_octant()
+    results = {}
+    for size in (10**9, chunk):
+        monkeypatch.setattr(evaluate, "SEARCH_CHUNK", size)
+        s = build_state(case)
+        s.v[:] = state.v
+        ev = Evaluator(case)
+        ev(s)
+        start = ev.ws.get("nb_start", s.n + 1, np.int64).copy()
+        idx = ev.ws.get("nb_idx", int(start[-1]), np.int32).copy()
+        results[size] = (start, idx, {k: getattr(s, k).copy() for k in RATES})
+        assert ev.ws._buffers["nb_scratch"].shape[0] <= int(1.25 * min(size, s.n)) + 16
+    (start1, idx1, rates1), (start2, idx2, rates2) = results.values()
+    assert state.n > 10 * chunk  # many chunks
+    assert np.array_equal(start1, start2) and np.array_equal(idx1, idx2)
+    assert np.any(idx1 >= state.n)  # ghosts in the lists
+    for k in RATES:
+        assert np.array_equal(rates1[k], rates2[k]), k
+
+
+def test_runaway_names_the_same_particle_whatever_the_chunk(monkeypatch):
+    """A runaway h (a list past the limit) fails the evaluation naming the particle with the
+    longest list, whichever chunk it is in."""
+    from fvsph_cli.solver import evaluate
+    from fvsph_cli.solver.failures import Failure
+
+    case, state = _sedov_octant()
+    k = state.n - 3  # late in state order; somewhere in Morton order
+    state.h[k] *= 6.0
+    reasons = {}
+    for size in (10**9, 16):
+        monkeypatch.setattr(evaluate, "SEARCH_CHUNK", size)
+        ev = Evaluator(case)
+        ev.neighbour_limit = 100
+        monkeypatch.setattr(evaluate, "SCRATCH_BYTES", 0)
+        with pytest.raises(Failure) as err:
+            ev(state)
+        reasons[size] = (err.value.code, str(err.value), tuple(err.value.ids))
+    assert reasons[10**9] == reasons[16]
+    assert reasons[16][0] == "h_runaway" and reasons[16][2] == (state.ids[k],)

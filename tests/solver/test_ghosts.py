@@ -9,10 +9,11 @@ from fvsph_cli.geometry.domain import Geometry
 from fvsph_cli.neighbors import (
     RADIX_BUCKETS,
     build_tree,
-    compact_pairs,
     gather_pairs,
+    ghost_indices,
     morton_keys,
     number_ghosts,
+    pack_rows,
     radix_argsort,
     tree_leaves,
 )
@@ -47,9 +48,10 @@ def _tree_pairs(x, h, axes, dim, geometry=None):
                  counts)  # fmt: skip
     m = (n_images - 1) * n
     ghost_id, src, refl = np.empty(m, np.int64), np.empty(m, np.int64), np.empty(m, np.int64)
-    n_ghost = number_ghosts(n, n_images, scratch, counts, ghost_id, src, refl)
-    start, idx = np.empty(n + 1, np.int64), np.empty(int(counts.sum()), np.int32)
-    compact_pairs(n, scratch, counts, ghost_id, start, idx)
+    start, idx = np.zeros(n + 1, np.int64), np.empty(int(counts.sum()), np.int32)
+    pack_rows(0, n, scratch, counts, start, idx)
+    n_ghost = number_ghosts(n, n_images, start, idx, ghost_id, src, refl)
+    ghost_indices(n, start, idx, ghost_id)
     return perm, start, idx, src[:n_ghost], refl[:n_ghost]
 
 
