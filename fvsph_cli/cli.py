@@ -4,6 +4,7 @@ import json
 import os
 import signal
 import sys
+import time
 import tomllib
 import warnings
 from collections.abc import Iterator
@@ -179,6 +180,25 @@ def run(case_file, outdir, overrides, threads, max_steps, quiet, verbose, force)
         state=state,
     )
     _exit_for(summary, outdir)
+
+
+@main.command()
+@click.option("--jobs", type=click.IntRange(min=1), help="Scenes at a time (default: cores).")
+@click.option("--all-methods", is_flag=True, help="Every solver.method, not only the default.")
+def warmup(jobs, all_methods) -> None:
+    """Compile the solver for this machine: a few tiny scenes (1D, 3D, r-z, metals) for a few
+    steps each, side by side, so that the first real run does not wait for Numba."""
+    from fvsph_cli.methods import METHODS
+    from fvsph_cli.warmup import METHODS as DEFAULT
+    from fvsph_cli.warmup import warm
+
+    methods = tuple(METHODS) if all_methods else DEFAULT
+    click.echo(f"compiling for {len(methods)} method(s); the Numba cache is kept for later runs")
+    t0 = time.perf_counter()
+    ok = warm(methods, jobs, report=click.echo)
+    click.echo(f"{'done' if ok else 'FAILED'} in {time.perf_counter() - t0:.1f} s")
+    if not ok:
+        sys.exit(1)
 
 
 @main.command()

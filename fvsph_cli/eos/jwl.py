@@ -378,13 +378,32 @@ def jwl_sound_speed_sq(rho, e, rho0, A, B, R1, R2, omega):
 @njit(cache=True)
 def pressure_sound(params, rho, e, lam):
     """(p, c) of one particle: p = lam p_JWL (programmed burn, DESIGN §4.1), plus
-    (1 - lam) p_unreacted where the unlit solid has a Hugoniot (unreacted_c0 > 0).
+    (1 - lam) p_unreacted where the unlit solid has a Hugoniot (unreacted_c0 > 0), or an
+    unreacted JWL: in the shared mixture (`shared_pressure_sound`), or in pressure and
+    temperature equilibrium (mixture = "equilibrium", params[17] = 1) where its solve
+    converges."""
+    if params[17] > 0.0 and params[8] <= 0.0 and params[11] > 0.0:
+        if EQUILIBRIUM_LAM_MIN < lam < 1.0:
+            v_s, v_p, T = equilibrium_volumes(params, rho, e, lam)
+            if v_s > 0.0:
+                return equilibrium_pressure_sound(params, v_s, v_p, T, lam)
+    return shared_pressure_sound(params, rho, e, lam)
 
-    Without one, the sound speed is that of the products at (rho, e) whatever lam is: unlit
-    explosive would otherwise have c = 0 and no time-step limit (a floor the prototype
-    needed). With one, both phases share rho and e (the unlit solid's own energy is e - e0,
-    the chemical energy not yet released) and p, c^2 are the lam-weighted means: the exact
-    p and c of that mixture at frozen lam (a simpler rule than pressure equilibrium).
+
+@njit(cache=True)
+def shared_pressure_sound(params, rho, e, lam):
+    """(p, c) of one particle without the equilibrium mixture: p = lam p_JWL, plus
+    (1 - lam) p_unreacted where the unlit solid has a Hugoniot (unreacted_c0 > 0) or an
+    unreacted JWL. Its own function, so that a case without the equilibrium mixture does
+    not compile the equilibrium solve (most of this module's code: 3.5 s of the slab's
+    first run, against 0.5 s).
+
+    Without an unreacted EOS, the sound speed is that of the products at (rho, e) whatever
+    lam is: unlit explosive would otherwise have c = 0 and no time-step limit (a floor the
+    prototype needed). With one, both phases share rho and e (the unlit solid's own energy
+    is e - e0, the chemical energy not yet released) and p, c^2 are the lam-weighted means:
+    the exact p and c of that mixture at frozen lam (a simpler rule than pressure
+    equilibrium).
     """
     rho0, A, B, R1, R2, omega = params[0], params[1], params[2], params[3], params[4], params[5]
     p = jwl_pressure(rho, e, rho0, A, B, R1, R2, omega)
@@ -397,10 +416,6 @@ def pressure_sound(params, rho, e, lam):
     if c0 > 0.0:
         p_u, c2_u = hugoniot_pressure_sound_sq(rho, e - params[6], rho0, c0, params[9], params[10])
     else:
-        if params[17] > 0.0 and lam > EQUILIBRIUM_LAM_MIN:
-            v_s, v_p, T = equilibrium_volumes(params, rho, e, lam)
-            if v_s > 0.0:
-                return equilibrium_pressure_sound(params, v_s, v_p, T, lam)
         p_u, c2_u = unreacted_jwl(params, rho, e - params[6] + params[16])
     return lam * p + (1.0 - lam) * p_u, math.sqrt(lam * c2 + (1.0 - lam) * c2_u)
 
@@ -589,9 +604,21 @@ def unreacted_jwl(params, rho, e_u):
     return max(p, 0.0), c2
 
 
+def update(params: np.ndarray, idx, rho, e, lam, p, cs) -> None:
+    """p and cs of the particles idx (the equilibrium solve compiled only for a material
+    that has the equilibrium mixture)."""
+    (_update_equilibrium if params[17] > 0.0 else _update_shared)(params, idx, rho, e, lam, p, cs)
+
+
 @njit(cache=True)
-def update(params, idx, rho, e, lam, p, cs):
-    """p and cs of the particles idx."""
+def _update_shared(params, idx, rho, e, lam, p, cs):
+    for k in range(idx.shape[0]):
+        i = idx[k]
+        p[i], cs[i] = shared_pressure_sound(params, rho[i], e[i], lam[i])
+
+
+@njit(cache=True)
+def _update_equilibrium(params, idx, rho, e, lam, p, cs):
     for k in range(idx.shape[0]):
         i = idx[k]
         p[i], cs[i] = pressure_sound(params, rho[i], e[i], lam[i])

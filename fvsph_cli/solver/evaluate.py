@@ -301,7 +301,9 @@ class Evaluator:
         ghost_src = ws.get("ghost_src", n_codes, np.int64)
         ghost_refl = ws.get("ghost_refl", n_codes, np.int64)
         idx = idx[: int(start[n])]
-        n_ghost = number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl)
+        n_ghost = 0
+        if n_images > 1:  # (not compiled at all by a case without mirrors)
+            n_ghost = number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl)
         if n_ghost:
             ghost_indices(n, start, idx, ghost_id)
         return (start, idx), ghost_src[:n_ghost], ghost_refl[:n_ghost]
@@ -357,6 +359,8 @@ class Evaluator:
         return blocks
 
     def _fill_ghosts(self, n: int, ghost_src, ghost_refl, blocks: dict) -> None:
+        if not ghost_src.shape[0]:  # (not compiled at all by a case without mirrors)
+            return
         for rank, block in blocks.items():
             fill_ghosts(n, ghost_src.shape[0], ghost_src, ghost_refl, self.rot, self.shift,
                         block, rank, self.affine[rank])  # fmt: skip

@@ -1,0 +1,219 @@
+"""`fvsph warmup`: compile the solver's Numba code for this machine before the first real run.
+
+Numba compiles each function the first time a run calls it and keeps the machine code in its
+cache (`fvsph_cli/numba_cache.py`), so the first run of a kind of scene on a new machine (or
+after an upgrade) spends most of its time compiling: 20-30 s for the 1D slab on 2 cores,
+more for 3D and solids. `fvsph warmup` runs a few tiny built-in scenes for a few steps, one
+per code path (1D, 3D with mirror planes, r-z, with a metal with strength), the first alone
+(it compiles what they all share) and the rest side by side in separate processes, so that
+their compiling shares the cores. Nothing is written but the cache.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+# TNT as the paper's Table 1 (the same constants as cases/tnt_slab_1d.toml)
+_TNT = """
+[materials.TNT]
+eos = "jwl"
+rho0 = 1630.0
+A = 371.2e9
+B = 3.231e9
+R1 = 4.15
+R2 = 0.95
+omega = 0.3
+e0 = 4.29e6
+D = 6930.0
+"""
+_OUTPUT = """
+[output]
+every = 1.0
+formats = ["hdf5"]
+"""
+
+# name -> (what it compiles, case text): each tiny, run for STEPS steps
+SCENES: dict[str, tuple[str, str]] = {
+    "slab": (
+        "1D, JWL products, programmed burn from a detonator",
+        """
+title = "warm-up: 1D slab"
+[domain]
+dimension = 1
+"""
+        + _TNT
+        + """
+[[bodies]]
+material = "TNT"
+shape = { kind = "segment", x0 = 0.0, x1 = 0.02 }
+particles = 40
+[[detonators]]
+kind = "point"
+position = [0.0]
+[solver]
+t_end = 1e-5
+"""
+        + _OUTPUT,
+    ),
+    "3d": (
+        "3D with two mirror planes (a quarter charge)",
+        """
+title = "warm-up: 3D quarter block"
+[domain]
+dimension = 3
+symmetry = ["x", "y"]
+"""
+        + _TNT
+        + """
+[[bodies]]
+material = "TNT"
+shape = { kind = "box", lo = [0.0, 0.0, 0.0], hi = [0.01, 0.01, 0.01] }
+spacing = 1.25e-3
+[[detonators]]
+kind = "point"
+position = [0.0, 0.0, 0.01]
+[solver]
+t_end = 1e-5
+"""
+        + _OUTPUT,
+    ),
+    "rz": (
+        "axisymmetric r-z",
+        """
+title = "warm-up: r-z cylinder"
+[domain]
+dimension = 2
+geometry = "axisymmetric"
+"""
+        + _TNT
+        + """
+[[bodies]]
+material = "TNT"
+shape = { kind = "rectangle", lo = [0.0, 0.0], hi = [0.01, 0.02] }
+spacing = 1e-3
+[[detonators]]
+kind = "point"
+position = [0.0, 0.02]
+[solver]
+t_end = 1e-5
+"""
+        + _OUTPUT,
+    ),
+    "rz-metal": (
+        "r-z with a copper plate (Mie-Grueneisen, strength)",
+        """
+title = "warm-up: r-z charge on a copper plate"
+[domain]
+dimension = 2
+geometry = "axisymmetric"
+"""
+        + _TNT
+        + """
+[materials.copper]
+preset = "copper"
+[[bodies]]
+material = "TNT"
+shape = { kind = "rectangle", lo = [0.0, 0.0], hi = [0.01, 0.02] }
+spacing = 1e-3
+[[bodies]]
+material = "copper"
+shape = { kind = "rectangle", lo = [0.0, -0.003], hi = [0.01, 0.0] }
+spacing = 1e-3
+[[detonators]]
+kind = "point"
+position = [0.0, 0.02]
+[solver]
+t_end = 1e-5
+"""
+        + _OUTPUT,
+    ),
+    "3d-metal": (
+        "3D with mirror planes and a copper plate",
+        """
+title = "warm-up: 3D quarter block on a copper plate"
+[domain]
+dimension = 3
+symmetry = ["x", "y"]
+"""
+        + _TNT
+        + """
+[materials.copper]
+preset = "copper"
+[[bodies]]
+material = "TNT"
+shape = { kind = "box", lo = [0.0, 0.0, 0.0], hi = [0.01, 0.01, 0.01] }
+spacing = 1.25e-3
+[[bodies]]
+material = "copper"
+shape = { kind = "box", lo = [0.0, 0.0, -0.0025], hi = [0.01, 0.01, 0.0] }
+spacing = 1.25e-3
+[[detonators]]
+kind = "point"
+position = [0.0, 0.0, 0.01]
+[solver]
+t_end = 1e-5
+"""
+        + _OUTPUT,
+    ),
+}
+FIRST = "slab"  # run alone first: it compiles the core every other scene shares
+STEPS = 3
+METHODS = ("fvsph",)  # the default; --all-methods adds the others (methods/__init__.py)
+
+
+def run_scene(name: str, method: str, folder: Path) -> None:
+    """One scene for STEPS steps with `method`, in this process."""
+    from fvsph_cli.case import dump_case, load_case
+    from fvsph_cli.simulate import run_case
+
+    case_file = folder / f"{name}.toml"
+    case_file.write_text(SCENES[name][1])
+    case = load_case(case_file, [f'solver.method="{method}"'])
+    run_case(case, dump_case(case), str(folder / f"{name}-{method}"), max_steps=STEPS,
+             verbosity=-1)  # fmt: skip
+
+
+def _launch(name: str, method: str, folder: Path) -> subprocess.Popen:
+    cmd = [sys.executable, "-m", "fvsph_cli.warmup", name, method, str(folder)]
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def warm(methods: tuple[str, ...] = METHODS, jobs: int | None = None,
+         report: Callable[[str], None] = print) -> bool:  # fmt: skip
+    """Every scene with every method: FIRST alone, then the rest `jobs` at a time (default:
+    the core count). Returns whether all ran."""
+    jobs = max(1, jobs or os.cpu_count() or 1)
+    ok = True
+    with tempfile.TemporaryDirectory(prefix="fvsph-warmup-") as tmp:
+        folder = Path(tmp)
+        waves = [[(FIRST, m) for m in methods]]
+        waves.append([(s, m) for m in methods for s in SCENES if s != FIRST])
+        for wave in waves:
+            pending = list(wave)
+            running: list[tuple[str, str, float, subprocess.Popen]] = []
+            while pending or running:
+                while pending and len(running) < (jobs if wave is not waves[0] else 1):
+                    name, method = pending.pop(0)
+                    running.append(
+                        (name, method, time.perf_counter(), _launch(name, method, folder))
+                    )
+                name, method, t0, proc = running.pop(0)
+                out, _ = proc.communicate()
+                seconds = time.perf_counter() - t0
+                if proc.returncode == 0:
+                    report(f"  {name:9s} {method:14s} {seconds:6.1f} s  {SCENES[name][0]}")
+                else:
+                    ok = False
+                    tail = out.strip().splitlines()[-1:] or ["(no output)"]
+                    report(f"  {name:9s} {method:14s} failed: {tail[0]}")
+    return ok
+
+
+if __name__ == "__main__":  # one scene in a process of its own: NAME METHOD FOLDER
+    run_scene(sys.argv[1], sys.argv[2], Path(sys.argv[3]))
