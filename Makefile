@@ -31,8 +31,8 @@ format:  ## ruff format in place
 	$(VENV)/bin/ruff format .
 	$(VENV)/bin/ruff check --fix .
 
-bench:  ## speed benchmarks (minutes); add PYSPH=1 for PySPH side by side (needs .venv-pysph)
-	$(PY) benchmarks/bench.py --scaling --busy $(if $(PYSPH),--pysph,)
+bench:  ## speed benchmarks and whole charge runs (about 15 minutes); add PYSPH=1 for PySPH side by side (needs .venv-pysph)
+	$(PY) benchmarks/bench.py --scaling --whole --busy $(if $(PYSPH),--pysph,)
 
 chart:  ## speed against accuracy: slab and Sod sweeps -> docs/data/speed_accuracy*.csv, PNGs (1 minute)
 	$(PY) docs/scripts/speed_accuracy.py

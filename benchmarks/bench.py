@@ -39,7 +39,7 @@ BENCHES = {
 }
 
 
-def _run(case_file: str, overrides: list[str], steps: int, threads: int | None) -> dict:
+def _run(case_file: str, overrides: list[str], steps: int | None, threads: int | None) -> dict:
     """Run in a fresh process (so that peak memory is this run's), return the summary."""
     out = Path(tempfile.mkdtemp(prefix="fvsph-bench-"))
     code = (
@@ -53,7 +53,8 @@ def _run(case_file: str, overrides: list[str], steps: int, threads: int | None) 
         f"s = run_case(case, dump_case(case), {str(out)!r}, max_steps={steps}, verbosity=-1)\n"
         "s['maxrss_kb'] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
         "print(json.dumps({k: s[k] for k in ('n_particles', 'steps', 'wall_s', "
-        "'mean_neighbours', 'threads', 'maxrss_kb', 'status')}))\n"
+        "'mean_neighbours', 'threads', 'maxrss_kb', 'status', 'solver_bytes_per_particle', "
+        "'t_final')}))\n"
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     shutil.rmtree(out, ignore_errors=True)
@@ -73,6 +74,7 @@ def bench(name: str, threads: int | None) -> dict:
         "seconds_per_step": per_step, "particle_steps_per_s": n / per_step,
         "pairs_per_s": n * b["mean_neighbours"] / per_step,
         "peak_kb_per_particle": b["maxrss_kb"] / n,
+        "solver_kb_per_particle": b["solver_bytes_per_particle"] / 1024,
     }  # fmt: skip
 
 
@@ -99,6 +101,31 @@ def scaling(threads: int) -> None:
             f"| {r['particle_steps_per_s']:.3g} | {1e6 / r['particle_steps_per_s']:.2f} |",
             flush=True,
         )
+
+
+# whole runs to their end times (the speed issue's targets): case, overrides
+WHOLE_RUNS = {
+    "shaped_charge_3d (full, to 21.6 us)": ("shaped_charge_3d.toml", []),
+    "shaped_charge_3d_quarter (to 21.6 us)": ("shaped_charge_3d_quarter.toml", []),
+    "shaped_charge_rz (the 3D spacing, to 21.6 us)": ("shaped_charge_rz.toml", []),
+    "lined_charge_rz (to 40 us)": ("lined_charge_rz.toml", []),
+}
+
+
+def whole_runs(threads: int) -> None:
+    """Whole runs in a fresh process each (the Numba cache warm): the solver's wall time,
+    steps, microseconds per particle-step and the solver's memory per particle at the end."""
+    print("\n| whole run | particles | threads | steps | wall s | µs per particle-step "
+          "| solver KiB/particle at the end | peak RSS KiB/particle |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for name, (case_file, overrides) in WHOLE_RUNS.items():
+        _run(case_file, overrides, 1, threads)  # warm the cache
+        r = _run(case_file, overrides, None, threads)
+        n, steps = r["n_particles"], r["steps"]
+        print(f"| {name} | {n} | {r['threads']} | {steps} | {r['wall_s']:.1f} "
+              f"| {1e6 * r['wall_s'] / (n * steps):.2f} "
+              f"| {r['solver_bytes_per_particle'] / 1024:.2f} | {r['maxrss_kb'] / n:.2f} |",
+              flush=True)  # fmt: skip
 
 
 REPEATS = 3  # busy(): alternated pairs, medians (a shared machine varies by tens of per cent)
@@ -160,6 +187,7 @@ def main() -> None:
     ap.add_argument("--no-startup", action="store_true", help="skip the cold-cache start-up")
     ap.add_argument("--scaling", action="store_true", help="also N = 10k/40k/150k, 1/2 threads")
     ap.add_argument("--busy", action="store_true", help="also default threads beside a CPU hog")
+    ap.add_argument("--whole", action="store_true", help="also whole charge runs (minutes)")
     args = ap.parse_args()
     names = ["shaped_charge_3d_quarter", "tnt_slab_1d"] if args.quick else list(BENCHES)
     cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo")
@@ -170,20 +198,23 @@ def main() -> None:
     )
     print(
         "| case | particles | mean neighbours | threads | steps | s/step | particle-steps/s "
-        "| pair interactions/s | peak KiB/particle |"
+        "| pair interactions/s | solver KiB/particle | peak RSS KiB/particle |"
     )
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     rows = {}
     for name in names:
         r = rows[name] = bench(name, args.threads)
         print(
             f"| {name} | {r['n_particles']} | {r['mean_neighbours']:.1f} | {r['threads']} "
             f"| {r['steps']} | {r['seconds_per_step']:.4g} | {r['particle_steps_per_s']:.3g} "
-            f"| {r['pairs_per_s']:.3g} | {r['peak_kb_per_particle']:.2f} |",
+            f"| {r['pairs_per_s']:.3g} | {r['solver_kb_per_particle']:.2f} "
+            f"| {r['peak_kb_per_particle']:.2f} |",
             flush=True,
         )
     if args.scaling:
         scaling(args.threads)
+    if args.whole:
+        whole_runs(args.threads)
     if args.busy:
         busy()
     if not args.no_startup:
@@ -197,10 +228,13 @@ def main() -> None:
         theirs = pysph(ours["n_particles"])
         if theirs:
             ratio = ours["particle_steps_per_s"] / theirs["particle_steps_per_s"]
+            their_pairs = theirs["particle_steps_per_s"] * theirs["mean_neighbours"]
             print(
                 f"\nSedov 3D, {ours['n_particles']} particles: fvsph "
                 f"{ours['particle_steps_per_s']:.3g} particle-steps/s, PySPH tsph "
-                f"{theirs['particle_steps_per_s']:.3g} ({theirs}); ratio {ratio:.2f}"
+                f"{theirs['particle_steps_per_s']:.3g} ({theirs}); ratio {ratio:.2f}; "
+                f"per pair interaction {ours['pairs_per_s']:.3g} against {their_pairs:.3g}/s: "
+                f"ratio {ours['pairs_per_s'] / their_pairs:.2f}"
             )
 
 

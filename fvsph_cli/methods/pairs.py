@@ -17,7 +17,14 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from fvsph_cli.kernels import kernel_dwdh, kernel_dwdr, kernel_w, pair_dwdr
+from fvsph_cli.kernels import (
+    h_powers,
+    kernel_dwdh_power,
+    kernel_dwdr,
+    kernel_dwdr_power,
+    kernel_w,
+    pair_dwdr,
+)
 
 MEAN_H, MEAN_H_WEIGHTED, OWN_H = 0, 1, 2
 
@@ -62,15 +69,17 @@ def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
 
 @njit(cache=True, parallel=True)
 def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
-                    f_max, f_sparse, flat):  # fmt: skip
+                    f_max, f_sparse, flat, h_power):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
     f_i (eq. 15; where f_max > 0 and f_i would pass it or be negative, f_sparse) and the own-h
     continuity sum
     g_own_i = sum_j m_j v_ij . grad W(r_ij, h_i). `flat`: d0 with the force pass's
-    flattened gradient (solver.kernel_gradient), its energy partner."""
+    flattened gradient (solver.kernel_gradient), its energy partner. h_power: each
+    particle's h^(d+1) (`kernels.h_powers`)."""
     for i in prange(n_real):
         s_d0 = 0.0
-        s_dwdh = m[i] * kernel_dwdh(0.0, h[i], dim)  # self term j = i: dW(0, h)/dh != 0
+        hp_i = h_power[i]
+        s_dwdh = m[i] * kernel_dwdh_power(0.0, h[i], hp_i, dim)  # self term: dW(0, h)/dh != 0
         s_own = 0.0
         for k in range(start[i], start[i + 1]):
             j = idx[k]
@@ -86,8 +95,8 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
             # v_ij . grad_i W = (v_ij . r_ij / r) dW/dr
             s_d0 += m[j] * vr * pair_dwdr(r, h_ij, dim, flat) / rr
             if grad_h:
-                s_dwdh += m[j] * kernel_dwdh(r, h[i], dim)
-                s_own += m[j] * vr * kernel_dwdr(r, h[i], dim) / rr
+                s_dwdh += m[j] * kernel_dwdh_power(r, h[i], hp_i, dim)
+                s_own += m[j] * vr * kernel_dwdr_power(r, h[i], hp_i, dim) / rr
         d0[i] = s_d0
         divv[i] = -s_d0 / rho[i]
         if grad_h:
@@ -129,6 +138,9 @@ def force_pass(
     switched,
     switch,
     flat,
+    pressure_term,
+    heat_coefficient,
+    h_power,
 ):
     """Momentum and energy rates with viscosity and artificial heat; mu_max for the time step.
     `form` is MEAN_H, MEAN_H_WEIGHTED or OWN_H; the energy rate is (p_i/rho_i^2)
@@ -137,11 +149,12 @@ def force_pass(
     its detonation energy, a metal's starts at 0), and conduction would carry an explosive's
     chemical energy into its neighbour before the burn arrives. `flat`: the pair gradient
     held at its steepest inside q < 2/3 (solver.kernel_gradient = "thomas_couchman"; MEAN_H
-    only, the continuity pass's d0 the same)."""
+    only, the continuity pass's d0 the same). pressure_term (p / rho^2), heat_coefficient
+    and h_power: each particle's, from `particle_terms` and `kernels.h_powers`, computed
+    once, not once per pair (the same values)."""
     for i in prange(n_real):
-        P_i = p[i] / (rho[i] * rho[i])
-        # artificial heat coefficient, Monaghan 1992 / Fulk 1994
-        q_i = g1 * h[i] * cs[i] + g2 * h[i] * h[i] * (abs(divv[i]) - divv[i])
+        P_i = pressure_term[i]
+        q_i = heat_coefficient[i]
         ax = 0.0
         ay = 0.0
         az = 0.0
@@ -160,7 +173,7 @@ def force_pass(
             h_ij = 0.5 * (h[i] + h[j])
             rho_ij = 0.5 * (rho[i] + rho[j])
             dwdr_ij = pair_dwdr(r, h_ij, dim, flat)
-            P_j = p[j] / (rho[j] * rho[j])
+            P_j = pressure_term[j]
             pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
             if switched:  # solver.viscosity.switch: Balsara's factor, the pair's mean
                 pi_ij *= 0.5 * (switch[i] + switch[j])
@@ -173,8 +186,8 @@ def force_pass(
                 coef = (
                     m[j]
                     * (
-                        f[i] * P_i * kernel_dwdr(r, h[i], dim)
-                        + f[j] * P_j * kernel_dwdr(r, h[j], dim)
+                        f[i] * P_i * kernel_dwdr_power(r, h[i], h_power[i], dim)
+                        + f[j] * P_j * kernel_dwdr_power(r, h[j], h_power[j], dim)
                         + pi_ij * dwdr_ij
                     )
                     / rr
@@ -185,7 +198,7 @@ def force_pass(
             visc_work += 0.5 * m[j] * pi_ij * vr * dwdr_ij / rr
             if material[j] != material[i]:
                 continue
-            q_j = g1 * h[j] * cs[j] + g2 * h[j] * h[j] * (abs(divv[j]) - divv[j])
+            q_j = heat_coefficient[j]
             heat += (
                 m[j]
                 * (q_i + q_j)
@@ -204,10 +217,11 @@ def force_pass(
 def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
     """The continuity pass over the extended arrays; divv (and f with grad_h) to the ghosts."""
     a = arrays  # "density" and "masses": rho and m, or 1 and the areas in curvilinear geometry
+    h_powers(a["h"].shape[0], dim, a["h"], a["h_power"])
     continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["density"], a["h"], a["masses"],
                     nbr[0], nbr[1], a["d0"], a["divv"], a["f"], a["g_own"],
                     a.get("f_max", 0.0), a.get("f_sparse", 0.0),
-                    a.get("flat_gradient", False))  # fmt: skip
+                    a.get("flat_gradient", False), a["h_power"])  # fmt: skip
     copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 
@@ -234,10 +248,23 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
         rings.forces(form, a["curvature"], dim, n_real, a, nbr, coefficients)
         return
     copy_to_ghosts(a["f"], n_real, a["ghost_src"])
+    particle_terms(a["h"].shape[0], a["p"], a["rho"], a["h"], a["cs"], a["divv"],
+                   *coefficients[2:], a["pressure_term"], a["heat_coefficient"])  # fmt: skip
     force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
                a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1], *coefficients,
                a["drho"], a["acc"], a["du"], a["mu_max"], *viscosity_switch(a),
-               a.get("flat_gradient", False))  # fmt: skip
+               a.get("flat_gradient", False), a["pressure_term"], a["heat_coefficient"],
+               a["h_power"])  # fmt: skip
+
+
+@njit(cache=True)
+def particle_terms(n_all, p, rho, h, cs, divv, g1, g2, pressure_term, heat_coefficient):
+    """Each particle's p / rho^2 and artificial heat coefficient q = g1 h c + g2 h^2
+    (|div v| - div v) (Monaghan 1992 / Fulk 1994), reals and ghosts: the force passes
+    read them per pair."""
+    for i in range(n_all):
+        pressure_term[i] = p[i] / (rho[i] * rho[i])
+        heat_coefficient[i] = g1 * h[i] * cs[i] + g2 * h[i] * h[i] * (abs(divv[i]) - divv[i])
 
 
 @njit(cache=True)

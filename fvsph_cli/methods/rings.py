@@ -41,8 +41,14 @@ import math
 
 from numba import njit, prange
 
-from fvsph_cli.kernels import kernel_dwdr
-from fvsph_cli.methods.pairs import MEAN_H, copy_to_ghosts, viscosity_pi, viscosity_switch
+from fvsph_cli.kernels import kernel_dwdr, kernel_dwdr_power
+from fvsph_cli.methods.pairs import (
+    MEAN_H,
+    copy_to_ghosts,
+    particle_terms,
+    viscosity_pi,
+    viscosity_switch,
+)
 
 # fvsph's grad-h factor f = 1 / (1 + h/(d S) dS/dh) (S the area sum) is bounded by this in
 # curvilinear geometry: at a ring expanding into vacuum (the charge's outer top corner, at 1 %
@@ -101,17 +107,21 @@ def ring_force_pass(
     mu_max,
     switched,
     switch,
+    heat_coefficient,
+    h_power,
+    ring_power,
 ):
     """Momentum and energy rates in the area form (module docstring), with Monaghan's
     viscosity (Pi_ij as in Cartesian SPH, weighted by rho_j and the pair's mean |r|^k / r_i^k)
     and artificial heat (within a material only: pairs.force_pass); the hoop terms are added
     after (`curvilinear_terms`).
-    drho_energy: the area sums' rate (the meridian divergence, with f for OWN_H)."""
-    k = curvature
+    drho_energy: the area sums' rate (the meridian divergence, with f for OWN_H).
+    heat_coefficient, h_power and ring_power (r^k, signed): each particle's, computed once
+    (`pairs.particle_terms`, `kernels.h_powers`, `ring_powers`), not once per pair."""
     for i in prange(n_real):
-        rk_i = signed_power(x[i, 0], k)
+        rk_i = ring_power[i]
         inv = 1.0 / (rk_i * rho[i])
-        q_i = g1 * h[i] * cs[i] + g2 * h[i] * h[i] * (abs(divv[i]) - divv[i])
+        q_i = heat_coefficient[i]
         ax = 0.0
         ay = 0.0
         az = 0.0
@@ -131,7 +141,7 @@ def ring_force_pass(
             h_ij = 0.5 * (h[i] + h[j])
             rho_ij = 0.5 * (rho[i] + rho[j])
             dwdr_ij = kernel_dwdr(r, h_ij, dim)
-            rk_j = signed_power(x[j, 0], k)  # < 0 on a ghost across the axis for k = 1
+            rk_j = ring_power[j]  # < 0 on a ghost across the axis for k = 1
             weight = 0.5 * (abs(rk_i) + abs(rk_j)) / rk_i  # the pair's mean |r|^k over r_i^k
             pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
             if switched:  # solver.viscosity.switch: Balsara's factor, the pair's mean
@@ -141,8 +151,8 @@ def ring_force_pass(
                 own = p[i] * rk_i * dwdr_ij
                 other = p[j] * rk_j * dwdr_ij
             else:
-                own = f[i] * p[i] * rk_i * kernel_dwdr(r, h[i], dim)
-                other = f[j] * p[j] * rk_j * kernel_dwdr(r, h[j], dim)
+                own = f[i] * p[i] * rk_i * kernel_dwdr_power(r, h[i], h_power[i], dim)
+                other = f[j] * p[j] * rk_j * kernel_dwdr_power(r, h[j], h_power[j], dim)
             visc = weight * rho[j] * pi_ij * dwdr_ij
             coef = area[j] * ((own + other) * inv + visc) / rr
             ax -= coef * dx0
@@ -157,7 +167,7 @@ def ring_force_pass(
             visc_work += 0.5 * area[j] * visc * vr / rr
             if material[j] != material[i]:
                 continue
-            q_j = g1 * h[j] * cs[j] + g2 * h[j] * h[j] * (abs(divv[j]) - divv[j])
+            q_j = heat_coefficient[j]
             heat += (
                 area[j] * rho[j] * weight * (q_i + q_j) * (u[i] - u[j]) * r * dwdr_ij
                 / (rho_ij * (r2 + 0.01 * h_ij * h_ij))
@@ -188,8 +198,20 @@ def forces(form: int, curvature: int, dim: int, n_real: int, arrays: dict, nbr, 
     """The area-form force pass over the extended arrays (f to the ghosts first)."""
     a = arrays
     copy_to_ghosts(a["f"], n_real, a["ghost_src"])
+    n_all = a["h"].shape[0]
+    particle_terms(n_all, a["p"], a["rho"], a["h"], a["cs"], a["divv"], *coefficients[2:],
+                   a["pressure_term"], a["heat_coefficient"])  # fmt: skip
+    ring_powers(n_all, curvature, a["x"], a["ring_power"])
     ring_force_pass(form, curvature, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"],
                     a["area"], a["p"], a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1],
                     *coefficients,
                     a["drho"], a["acc"], a["du"], a["mu_max"],
-                    *viscosity_switch(a))  # fmt: skip
+                    *viscosity_switch(a), a["heat_coefficient"], a["h_power"],
+                    a["ring_power"])  # fmt: skip
+
+
+@njit(cache=True)
+def ring_powers(n_all, curvature, x, out):
+    """out_i = r_i^k, signed (`signed_power`), of every real and ghost."""
+    for i in range(n_all):
+        out[i] = signed_power(x[i, 0], curvature)
