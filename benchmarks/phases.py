@@ -23,6 +23,7 @@ PHASES = {  # module -> functions timed there (module globals, so that callers s
         "build_tree",
         "gather_pairs",
         "number_ghosts",
+        "compact_pairs",
         "pack_rows",
         "ghost_indices",
         "scatter_rates",
@@ -38,7 +39,9 @@ TIMES: dict[str, list[float]] = defaultdict(list)
 
 
 def _wrap(module, name):
-    fn = getattr(module, name)
+    fn = getattr(module, name, None)
+    if fn is None:  # a phase of another version of the code (compare with a checkout)
+        return
 
     def timed(*args, **kwargs):
         t0 = time.perf_counter()
@@ -94,7 +97,7 @@ def main() -> None:
         whole.append(time.perf_counter() - t0)
     print(f"{state.n} particles, {info['mean_neighbours']:.1f} mean neighbours, "
           f"{args.threads} threads, t = {state.t:.4g}, step {state.step}")  # fmt: skip
-    rows = sorted(((statistics.median(v), k) for k, v in TIMES.items()), reverse=True)
+    rows = sorted(((statistics.median(v), k) for k, v in TIMES.items() if any(v)), reverse=True)
     for ms, name in rows:
         print(f"  {name:18s} {1e3 * ms:8.2f} ms")
     print(f"  {'whole step':18s} {1e3 * statistics.median(whole):8.2f} ms")
