@@ -41,7 +41,7 @@ import math
 
 from numba import njit, prange
 
-from fvsph_cli.kernels import kernel_dwdr, kernel_dwdr_power
+from fvsph_cli.kernels import kernel_dwdr_power
 from fvsph_cli.methods.pairs import (
     MEAN_H,
     copy_to_ghosts,
@@ -110,6 +110,8 @@ def ring_force_pass(
     heat_coefficient,
     h_power,
     ring_power,
+    pair_kernel,
+    own_kernel,
 ):
     """Momentum and energy rates in the area form (module docstring), with Monaghan's
     viscosity (Pi_ij as in Cartesian SPH, weighted by rho_j and the pair's mean |r|^k / r_i^k)
@@ -117,7 +119,8 @@ def ring_force_pass(
     after (`curvilinear_terms`).
     drho_energy: the area sums' rate (the meridian divergence, with f for OWN_H).
     heat_coefficient, h_power and ring_power (r^k, signed): each particle's, computed once
-    (`pairs.particle_terms`, `kernels.h_powers`, `ring_powers`), not once per pair."""
+    (`pairs.particle_terms`, `kernels.h_powers`, `ring_powers`), not once per pair;
+    pair_kernel and own_kernel: each pair's dW/dr at h_ij and h_i from the continuity pass."""
     for i in prange(n_real):
         rk_i = ring_power[i]
         inv = 1.0 / (rk_i * rho[i])
@@ -140,7 +143,7 @@ def ring_force_pass(
             rr = r if r > 0.0 else 1.0
             h_ij = 0.5 * (h[i] + h[j])
             rho_ij = 0.5 * (rho[i] + rho[j])
-            dwdr_ij = kernel_dwdr(r, h_ij, dim)
+            dwdr_ij = pair_kernel[kk]
             rk_j = ring_power[j]  # < 0 on a ghost across the axis for k = 1
             weight = 0.5 * (abs(rk_i) + abs(rk_j)) / rk_i  # the pair's mean |r|^k over r_i^k
             pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
@@ -151,7 +154,7 @@ def ring_force_pass(
                 own = p[i] * rk_i * dwdr_ij
                 other = p[j] * rk_j * dwdr_ij
             else:
-                own = f[i] * p[i] * rk_i * kernel_dwdr_power(r, h[i], h_power[i], dim)
+                own = f[i] * p[i] * rk_i * own_kernel[kk]
                 other = f[j] * p[j] * rk_j * kernel_dwdr_power(r, h[j], h_power[j], dim)
             visc = weight * rho[j] * pi_ij * dwdr_ij
             coef = area[j] * ((own + other) * inv + visc) / rr
@@ -207,7 +210,7 @@ def forces(form: int, curvature: int, dim: int, n_real: int, arrays: dict, nbr, 
                     *coefficients,
                     a["drho"], a["acc"], a["du"], a["mu_max"],
                     *viscosity_switch(a), a["heat_coefficient"], a["h_power"],
-                    a["ring_power"])  # fmt: skip
+                    a["ring_power"], a["pair_kernel"], a["own_kernel"])  # fmt: skip
 
 
 @njit(cache=True)

@@ -389,7 +389,11 @@ class Evaluator:
         free_surface = FREE_SURFACE_WORK if self.free_surface else ()
         for name in WORK_ARRAYS + self.method.work + free_surface:
             name, width = name if isinstance(name, tuple) else (name, 0)
-            arrays[name] = ws.get(name, room, width=width)[:n_all]
+            arrays[name] = ws.get(name, n_all, width=width)  # (the ghosts are known now)
+        # each pair's kernel derivatives, from the continuity pass to the force pass
+        n_pairs = nbr[1].shape[0]
+        arrays["pair_kernel"] = ws.get("pair_kernel", n_pairs)
+        arrays["own_kernel"] = ws.get("own_kernel", n_pairs)
         arrays["acc"] = ws.get("acc", n, width=3)
         for f in self.extra_rates:
             rows = ws.get(f"rate_{f.name}", n * f.components).reshape(n, f.components)
