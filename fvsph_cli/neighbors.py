@@ -356,7 +356,7 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
     return worst
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)  # a reference for the tests: serial, so that it compiles in half the time
 def gather_pairs_per_particle(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals,
                               offsets, rot, shift, ok, cap, scratch, counts):  # fmt: skip
     """`gather_pairs` with one tree walk per particle and per image (the search before the
@@ -368,7 +368,7 @@ def gather_pairs_per_particle(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, 
     of i are queried: every particle lies on the material side of every plane."""
     n_images = ok.shape[0]
     reach_all = SUPPORT * node_hmax[1]
-    for i in prange(n):
+    for i in range(n):
         reach_i = max(SUPPORT * hs[i], reach_all)
         c = _query(xs[i, 0], xs[i, 1], xs[i, 2], hs[i], i, 0, xs, hs, n, n_leaves,
                    node_lo, node_hi, node_hmax, scratch[i], 0, cap)  # fmt: skip
