@@ -145,6 +145,7 @@ def test_a_quarter_model_counts_the_whole_charges_mass():
     assert jet.mass_factor({"domain": {"dimension": 2, "symmetry": []}}, np.zeros(3)) == 1.0
 
 
+@pytest.mark.slow  # 18-42 s: make test's 3 minutes (the same run is in the regression matrix)
 def test_the_shipped_lined_charge_coarse_makes_a_jet(tmp_path):
     """cases/lined_charge_rz.toml at 4 mm (one liner layer at 2 mm) to its 40 us: a jet above
     the cut-off, ahead of the liner's base, with energy conserved to 1e-3, and the theory's
