@@ -38,130 +38,55 @@ every = 1.0
 formats = ["hdf5"]
 """
 
+_COPPER = """
+[materials.copper]
+preset = "copper"
+"""
+
+
+def _scene(title: str, domain: str, charge: str, detonator: str, plate: str = "") -> str:
+    """A case's text: TNT `charge` (a shape and its spacing) lit at `detonator`, on a copper
+    body `plate` if given, in `domain`, to 10 us."""
+    metal = _COPPER + f'[[bodies]]\nmaterial = "copper"\n{plate}\n' if plate else ""
+    return (f'title = "warm-up: {title}"\n[domain]\n{domain}\n{_TNT}'
+            f'[[bodies]]\nmaterial = "TNT"\n{charge}\n{metal}'
+            f'[[detonators]]\nkind = "point"\nposition = {detonator}\n'
+            f"[solver]\nt_end = 1e-5\n{_OUTPUT}")  # fmt: skip
+
+
+_3D = 'dimension = 3\nsymmetry = ["x", "y"]'
+_RZ = 'dimension = 2\ngeometry = "axisymmetric"'
+_BLOCK = (
+    'shape = { kind = "box", lo = [0.0, 0.0, 0.0], hi = [0.01, 0.01, 0.01] }\nspacing = 1.25e-3'
+)
+_CYLINDER = 'shape = { kind = "rectangle", lo = [0.0, 0.0], hi = [0.01, 0.02] }\nspacing = 1e-3'
+_TOP_3D, _TOP_RZ = "[0.0, 0.0, 0.01]", "[0.0, 0.02]"
+
 # name -> (what it compiles, case text): each tiny, run for STEPS steps
 SCENES: dict[str, tuple[str, str]] = {
     "slab": (
         "1D, JWL products, programmed burn from a detonator",
-        """
-title = "warm-up: 1D slab"
-[domain]
-dimension = 1
-"""
-        + _TNT
-        + """
-[[bodies]]
-material = "TNT"
-shape = { kind = "segment", x0 = 0.0, x1 = 0.02 }
-particles = 40
-[[detonators]]
-kind = "point"
-position = [0.0]
-[solver]
-t_end = 1e-5
-"""
-        + _OUTPUT,
+        _scene("1D slab", "dimension = 1",
+               'shape = { kind = "segment", x0 = 0.0, x1 = 0.02 }\nparticles = 40', "[0.0]"),
     ),
     "3d": (
         "3D with two mirror planes (a quarter charge)",
-        """
-title = "warm-up: 3D quarter block"
-[domain]
-dimension = 3
-symmetry = ["x", "y"]
-"""
-        + _TNT
-        + """
-[[bodies]]
-material = "TNT"
-shape = { kind = "box", lo = [0.0, 0.0, 0.0], hi = [0.01, 0.01, 0.01] }
-spacing = 1.25e-3
-[[detonators]]
-kind = "point"
-position = [0.0, 0.0, 0.01]
-[solver]
-t_end = 1e-5
-"""
-        + _OUTPUT,
+        _scene("3D quarter block", _3D, _BLOCK, _TOP_3D),
     ),
-    "rz": (
-        "axisymmetric r-z",
-        """
-title = "warm-up: r-z cylinder"
-[domain]
-dimension = 2
-geometry = "axisymmetric"
-"""
-        + _TNT
-        + """
-[[bodies]]
-material = "TNT"
-shape = { kind = "rectangle", lo = [0.0, 0.0], hi = [0.01, 0.02] }
-spacing = 1e-3
-[[detonators]]
-kind = "point"
-position = [0.0, 0.02]
-[solver]
-t_end = 1e-5
-"""
-        + _OUTPUT,
-    ),
+    "rz": ("axisymmetric r-z", _scene("r-z cylinder", _RZ, _CYLINDER, _TOP_RZ)),
     "rz-metal": (
         "r-z with a copper plate (Mie-Grueneisen, strength)",
-        """
-title = "warm-up: r-z charge on a copper plate"
-[domain]
-dimension = 2
-geometry = "axisymmetric"
-"""
-        + _TNT
-        + """
-[materials.copper]
-preset = "copper"
-[[bodies]]
-material = "TNT"
-shape = { kind = "rectangle", lo = [0.0, 0.0], hi = [0.01, 0.02] }
-spacing = 1e-3
-[[bodies]]
-material = "copper"
-shape = { kind = "rectangle", lo = [0.0, -0.003], hi = [0.01, 0.0] }
-spacing = 1e-3
-[[detonators]]
-kind = "point"
-position = [0.0, 0.02]
-[solver]
-t_end = 1e-5
-"""
-        + _OUTPUT,
+        _scene("r-z charge on a copper plate", _RZ, _CYLINDER, _TOP_RZ,
+               'shape = { kind = "rectangle", lo = [0.0, -0.003], hi = [0.01, 0.0] }\n'
+               "spacing = 1e-3"),
     ),
     "3d-metal": (
         "3D with mirror planes and a copper plate",
-        """
-title = "warm-up: 3D quarter block on a copper plate"
-[domain]
-dimension = 3
-symmetry = ["x", "y"]
-"""
-        + _TNT
-        + """
-[materials.copper]
-preset = "copper"
-[[bodies]]
-material = "TNT"
-shape = { kind = "box", lo = [0.0, 0.0, 0.0], hi = [0.01, 0.01, 0.01] }
-spacing = 1.25e-3
-[[bodies]]
-material = "copper"
-shape = { kind = "box", lo = [0.0, 0.0, -0.0025], hi = [0.01, 0.01, 0.0] }
-spacing = 1.25e-3
-[[detonators]]
-kind = "point"
-position = [0.0, 0.0, 0.01]
-[solver]
-t_end = 1e-5
-"""
-        + _OUTPUT,
+        _scene("3D quarter block on a copper plate", _3D, _BLOCK, _TOP_3D,
+               'shape = { kind = "box", lo = [0.0, 0.0, -0.0025], hi = [0.01, 0.01, 0.0] }\n'
+               "spacing = 1.25e-3"),
     ),
-}
+}  # fmt: skip
 FIRST = "slab"  # run alone first: it compiles the core every other scene shares
 STEPS = 3
 METHODS = ("fvsph",)  # the default; --all-methods adds the others (methods/__init__.py)

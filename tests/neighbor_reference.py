@@ -15,21 +15,26 @@ from fvsph_cli.neighbors import (
 )
 
 
+def sorted_tree(x, h, dim):
+    """The solver's Morton sort and tree of the given particles: (perm, sorted x, sorted h,
+    leaf count, node boxes lo and hi, node largest h)."""
+    n = x.shape[0]
+    keys, perm = np.empty(n, np.int64), np.empty(n, np.int64)
+    morton_keys(x, n, dim, keys)
+    radix_argsort(keys, n, perm, np.empty(n, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64))
+    xs, hs = x[perm].copy(), h[perm].copy()
+    leaves = tree_leaves(n)
+    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
+    build_tree(xs, hs, n, leaves, lo, hi, hmax)
+    return perm, xs, hs, leaves, lo, hi, hmax
+
+
 def find_neighbors(x, h, n_real, n_all, dim):
     """CSR neighbour lists (start, idx) of the first n_real of n_all given particles (the rest
     are searched, not searching), in the given indexing. The solver uses the sorted,
     workspace-based path in `solver.evaluate`."""
     n_all = int(n_all)
-    keys = np.empty(n_all, np.int64)
-    perm = np.empty(n_all, np.int64)
-    morton_keys(x, n_all, dim, keys)
-    radix_argsort(
-        keys, n_all, perm, np.empty(n_all, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64)
-    )
-    xs, hs = x[perm], h[perm]
-    leaves = tree_leaves(n_all)
-    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
-    build_tree(xs, hs, n_all, leaves, lo, hi, hmax)
+    perm, xs, hs, leaves, lo, hi, hmax = sorted_tree(x[:n_all], h[:n_all], dim)
     rank = np.empty(n_all, np.int64)
     rank[perm] = np.arange(n_all)
     queries = rank[:n_real]

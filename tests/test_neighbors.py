@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from neighbor_reference import find_neighbors, find_neighbors_brute
+from neighbor_reference import find_neighbors, find_neighbors_brute, sorted_tree
 
 
 def _same(a, b, n_real):
@@ -43,26 +43,6 @@ def test_pairs_use_the_larger_h():
     assert list(idx) == [1, 0]
 
 
-def _sorted_tree(x, h, dim):
-    from fvsph_cli.neighbors import (
-        RADIX_BUCKETS,
-        build_tree,
-        morton_keys,
-        radix_argsort,
-        tree_leaves,
-    )
-
-    n = x.shape[0]
-    keys, perm = np.empty(n, np.int64), np.empty(n, np.int64)
-    morton_keys(x, n, dim, keys)
-    radix_argsort(keys, n, perm, np.empty(n, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64))
-    xs, hs = x[perm].copy(), h[perm].copy()
-    leaves = tree_leaves(n)
-    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
-    build_tree(xs, hs, n, leaves, lo, hi, hmax)
-    return xs, hs, leaves, lo, hi, hmax
-
-
 # (dimension, particles, symmetry planes, walls): one leaf, a part-filled group, many
 # groups, two symmetry planes (four images), a tilted wall (an image whose box is not the
 # box's mirror) with a symmetry plane normal to it
@@ -99,7 +79,7 @@ def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetr
     geometry = Geometry(dim, symmetry, walls=walls)
     normals, offsets = geometry.planes
     rot, shift, ok = geometry.images()
-    xs, hs, leaves, lo, hi, hmax = _sorted_tree(x, h, dim)
+    _, xs, hs, leaves, lo, hi, hmax = sorted_tree(x, h, dim)
     cap = n * ok.shape[0]
     got, got_counts = np.zeros((n, cap), np.int32), np.zeros(n, np.int64)
     want, want_counts = np.zeros((n, cap), np.int32), np.zeros(n, np.int64)
@@ -123,7 +103,7 @@ def test_walk_per_group_counts_past_a_full_scratch():
     n = 500
     x = rng.random((n, 3))
     h = np.full(n, 0.15)
-    xs, hs, leaves, lo, hi, hmax = _sorted_tree(x, h, 3)
+    _, xs, hs, leaves, lo, hi, hmax = sorted_tree(x, h, 3)
     none = (np.zeros((0, 3)), np.zeros(0), np.zeros((1, 3, 3)), np.zeros((1, 3)))
     ok = np.ones(1, np.int64)
     full, counts = np.zeros((n, n), np.int32), np.zeros(n, np.int64)

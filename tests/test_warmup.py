@@ -38,6 +38,8 @@ def test_the_first_scene_runs_its_steps(tmp_path):
 
     summary = json.loads((tmp_path / f"{FIRST}-fvsph" / "summary.json").read_text())
     assert summary["steps"] == STEPS and summary["status"] in ("done", "stopped")
+    # the solver's memory: at least the state's arrays (some 30 doubles a particle)
+    assert 240.0 <= summary["solver_bytes_per_particle"] < 1e5
 
 
 def test_the_command_is_listed():

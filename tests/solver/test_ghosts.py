@@ -2,20 +2,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from neighbor_reference import find_neighbors_brute
+from neighbor_reference import find_neighbors_brute, sorted_tree
 
 from fvsph_cli.case import load_case
 from fvsph_cli.geometry.domain import Geometry
 from fvsph_cli.neighbors import (
-    RADIX_BUCKETS,
-    build_tree,
     gather_pairs,
     ghost_indices,
-    morton_keys,
     number_ghosts,
     pack_rows,
-    radix_argsort,
-    tree_leaves,
 )
 from fvsph_cli.solver.evaluate import Evaluator
 from fvsph_cli.solver.ghosts import reflection_signs
@@ -34,13 +29,7 @@ def _tree_pairs(x, h, axes, dim, geometry=None):
     normals, offsets = geometry.planes
     rot, shift, ok = geometry.images()
     n = x.shape[0]
-    keys, perm = np.empty(n, np.int64), np.empty(n, np.int64)
-    morton_keys(x, n, dim, keys)
-    radix_argsort(keys, n, perm, np.empty(n, np.int64), np.empty(RADIX_BUCKETS + 1, np.int64))
-    xs, hs = x[perm].copy(), h[perm].copy()
-    leaves = tree_leaves(n)
-    lo, hi, hmax = np.empty((2 * leaves, 3)), np.empty((2 * leaves, 3)), np.empty(2 * leaves)
-    build_tree(xs, hs, n, leaves, lo, hi, hmax)
+    perm, xs, hs, leaves, lo, hi, hmax = sorted_tree(x, h, dim)
     n_images = ok.shape[0]
     cap = n * n_images
     scratch, counts = np.empty((n, cap), np.int32), np.empty(n, np.int64)
