@@ -23,6 +23,7 @@ count, so that results are deterministic and a resumed run continues bit for bit
 import numpy as np
 from numba import njit, prange
 
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import SUPPORT
 
 LEAF_SIZE = 8
@@ -93,7 +94,7 @@ def tree_leaves(n: int) -> int:
     return leaves
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def build_tree(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax):
     """Boxes and largest h of the 2 n_leaves nodes (heap layout: children of k are 2k, 2k+1;
     leaf k covers the sorted particles [k LEAF_SIZE, (k+1) LEAF_SIZE)). Empty leaves get an
@@ -285,20 +286,20 @@ def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, n
             if node < n_leaves:
                 node = 2 * node
                 continue
-            if n_found == room:
-                _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
-                             node_lo, node_hi, node_hmax, rot, shift, scratch, row0, counts,
-                             cap)  # fmt: skip
-                n_found = 0
             leaves[n_found] = node
             n_found += 1
         while node & 1:  # a right child: its parent's subtree is done
             node >>= 1
-        if node == 0:
-            break
+        done = node == 0
+        if n_found == room or (done and n_found > 0):
+            # one call site: Numba inlines it once (its compile time was 8.4 s with four)
+            _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
+                         node_lo, node_hi, node_hmax, rot, shift, scratch, row0, counts,
+                         cap)  # fmt: skip
+            n_found = 0
+        if done:
+            return
         node += 1
-    _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
-                 node_hi, node_hmax, rot, shift, scratch, row0, counts, cap)  # fmt: skip
 
 
 GROUP_LEVEL = 1  # a search group: 2^GROUP_LEVEL leaves (16 particles) share one tree walk
@@ -306,7 +307,7 @@ GROUP_BLOCK = 64  # groups per parallel task (one candidate-leaf buffer each)
 LEAF_ROOM = 512  # candidate leaves a group collects before testing them
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offsets, rot, shift,
                  ok, cap, scratch, counts, leaf_room=LEAF_ROOM, first=0, last=-1):  # fmt: skip
     """Neighbour codes of the sorted reals i in [first, last) (last = -1: n; first a multiple
@@ -399,7 +400,7 @@ def _offsets(first, last, counts, start):
         start[i + 1] = start[i] + counts[i]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def _copy_rows(first, last, scratch, counts, start, idx):
     for i in prange(first, last):
         s = start[i]
@@ -408,7 +409,7 @@ def _copy_rows(first, last, scratch, counts, start, idx):
             idx[s + k] = row[k]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl):
     """Give every image some real particle's list holds (codes in the CSR idx) a ghost index,
     ordered by reflection then source; returns the ghost count. ghost_id[(t - 1) n + s] is
@@ -433,7 +434,7 @@ def number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl):
     return g
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def ghost_indices(n, start, idx, ghost_id):
     """The CSR codes of images become n + their ghost index, in place."""
     for i in prange(n):

@@ -13,6 +13,7 @@ twice as fast as one, the slab no faster. So by default:
   IDLE_SAMPLE_S), at least one and at most the cores this process may use.
 
 `--threads N` (or NUMBA_NUM_THREADS in the environment) fixes the count and skips all this.
+A run on one thread calls the serial twins of the parallel functions (`jit.py`).
 """
 
 from __future__ import annotations
@@ -69,12 +70,27 @@ def default_threads(n_particles: int) -> int:
     return max(1, min(usable_cores(), int(idle_cores() + 0.5)))
 
 
-def fix_threads(threads: int) -> None:
-    """Use `threads` from now on (--threads); `choose_threads` then leaves it."""
-    global _fixed
+_running: int | None = _fixed  # the count set last (None: none set, Numba's default)
+
+
+def one_thread() -> bool:
+    """Whether the run has one thread: `jit.threaded_jit` functions then call their serial
+    twins."""
+    return _running == 1
+
+
+def _set(threads: int) -> None:
+    global _running
     import numba
 
     numba.set_num_threads(threads)
+    _running = threads
+
+
+def fix_threads(threads: int) -> None:
+    """Use `threads` from now on (--threads); `choose_threads` then leaves it."""
+    global _fixed
+    _set(threads)
     _fixed = threads
 
 
@@ -85,5 +101,5 @@ def choose_threads(n_particles: int) -> int:
     if _fixed is not None:
         return int(numba.get_num_threads())
     threads = min(default_threads(n_particles), numba.config.NUMBA_NUM_THREADS)
-    numba.set_num_threads(threads)
+    _set(threads)
     return threads

@@ -6,7 +6,8 @@ after an upgrade) spends most of its time compiling: 20-30 s for the 1D slab on 
 more for 3D and solids. `fvsph warmup` runs a few tiny built-in scenes for a few steps, one
 per code path (1D, 3D with mirror planes, r-z, with a metal with strength), the first alone
 (it compiles what they all share) and the rest side by side in separate processes, so that
-their compiling shares the cores. Nothing is written but the cache.
+their compiling shares the cores; each on one thread (the serial code of small runs) and on
+two (the parallel code of large ones, `jit.py`). Nothing is written but the cache.
 """
 
 from __future__ import annotations
@@ -92,53 +93,68 @@ STEPS = 3
 METHODS = ("fvsph",)  # the default; --all-methods adds the others (methods/__init__.py)
 
 
-def run_scene(name: str, method: str, folder: Path) -> None:
-    """One scene for STEPS steps with `method`, in this process."""
+def thread_counts() -> tuple[int, ...]:
+    """1 (the serial twins, `jit.py`: runs under threads.SERIAL_BELOW particles) and, on a
+    machine with more than one core, 2 (the parallel code of larger runs)."""
+    from fvsph_cli.threads import usable_cores
+
+    return (1, 2) if usable_cores() > 1 else (1,)
+
+
+def run_scene(name: str, method: str, folder: Path, threads: int | None = None) -> None:
+    """One scene for STEPS steps with `method`, in this process, into folder/NAME-METHOD
+    (-THREADS); `threads` fixes the thread count for the rest of the process (None: the
+    run's default)."""
     from fvsph_cli.case import dump_case, load_case
     from fvsph_cli.simulate import run_case
+    from fvsph_cli.threads import fix_threads
 
-    case_file = folder / f"{name}.toml"
+    run = f"{name}-{method}" + (f"-{threads}" if threads else "")
+    if threads:
+        fix_threads(threads)
+    case_file = folder / f"{run}.toml"
     case_file.write_text(SCENES[name][1])
     case = load_case(case_file, [f'solver.method="{method}"'])
-    run_case(case, dump_case(case), str(folder / f"{name}-{method}"), max_steps=STEPS,
-             verbosity=-1)  # fmt: skip
+    run_case(case, dump_case(case), str(folder / run), max_steps=STEPS, verbosity=-1)
 
 
-def _launch(name: str, method: str, folder: Path) -> subprocess.Popen:
-    cmd = [sys.executable, "-m", "fvsph_cli.warmup", name, method, str(folder)]
+def _launch(name: str, method: str, threads: int, folder: Path) -> subprocess.Popen:
+    cmd = [sys.executable, "-m", "fvsph_cli.warmup", name, method, str(threads), str(folder)]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
 def warm(methods: tuple[str, ...] = METHODS, jobs: int | None = None,
          report: Callable[[str], None] = print) -> bool:  # fmt: skip
-    """Every scene with every method: FIRST alone, then the rest `jobs` at a time (default:
-    the core count). Returns whether all ran."""
+    """Every scene with every method, on one thread and (`thread_counts`) on two: FIRST on
+    one thread alone, then the rest `jobs` at a time (default: the core count). Returns
+    whether all ran."""
     jobs = max(1, jobs or os.cpu_count() or 1)
+    counts = thread_counts()
     ok = True
     with tempfile.TemporaryDirectory(prefix="fvsph-warmup-") as tmp:
         folder = Path(tmp)
-        waves = [[(FIRST, m) for m in methods]]
-        waves.append([(s, m) for m in methods for s in SCENES if s != FIRST])
-        for wave in waves:
+        first = [(FIRST, m, 1) for m in methods]
+        rest = [(s, m, t) for t in counts for m in methods for s in SCENES]
+        for wave in (first, [run for run in rest if run not in first]):
             pending = list(wave)
-            running: list[tuple[str, str, float, subprocess.Popen]] = []
+            running: list[tuple[str, str, int, float, subprocess.Popen]] = []
             while pending or running:
-                while pending and len(running) < (jobs if wave is not waves[0] else 1):
-                    name, method = pending.pop(0)
-                    running.append(
-                        (name, method, time.perf_counter(), _launch(name, method, folder))
-                    )
-                name, method, t0, proc = running.pop(0)
+                while pending and len(running) < (jobs if wave is not first else 1):
+                    name, method, threads = pending.pop(0)
+                    proc = _launch(name, method, threads, folder)
+                    running.append((name, method, threads, time.perf_counter(), proc))
+                name, method, threads, t0, proc = running.pop(0)
                 out, _ = proc.communicate()
                 seconds = time.perf_counter() - t0
+                label = f"{name:9s} {method:14s} {threads} thread{'s' if threads > 1 else ' '}"
                 if proc.returncode == 0:
-                    report(f"  {name:9s} {method:14s} {seconds:6.1f} s  {SCENES[name][0]}")
+                    report(f"  {label} {seconds:6.1f} s  {SCENES[name][0]}")
                 else:
                     ok = False
                     tail = out.strip().splitlines()[-1:] or ["(no output)"]
-                    report(f"  {name:9s} {method:14s} failed: {tail[0]}")
+                    report(f"  {label} failed: {tail[0]}")
     return ok
 
 
-if __name__ == "__main__":  # one scene in a process of its own: NAME METHOD FOLDER
-    run_scene(sys.argv[1], sys.argv[2], Path(sys.argv[3]))
+if __name__ == "__main__":  # one scene in a process of its own: NAME METHOD THREADS FOLDER
+    run_scene(sys.argv[1], sys.argv[2], Path(sys.argv[4]), int(sys.argv[3]))

@@ -49,8 +49,19 @@ def test_the_command_is_listed():
 
 @pytest.mark.slow
 def test_warm_runs_every_scene_in_processes_of_their_own():
-    from fvsph_cli.warmup import warm
+    from fvsph_cli.warmup import thread_counts, warm
 
     lines = []
     assert warm(jobs=2, report=lines.append)
-    assert len(lines) == len(SCENES) and not any("failed" in line for line in lines)
+    # every scene on one thread (the serial twins) and, with two cores, on two
+    assert len(lines) == len(SCENES) * len(thread_counts())
+    assert not any("failed" in line for line in lines)
+
+
+def test_warmup_compiles_the_parallel_code_where_runs_would_use_it(monkeypatch):
+    from fvsph_cli import warmup
+
+    monkeypatch.setattr("fvsph_cli.threads.usable_cores", lambda: 1)
+    assert warmup.thread_counts() == (1,)
+    monkeypatch.setattr("fvsph_cli.threads.usable_cores", lambda: 4)
+    assert warmup.thread_counts() == (1, 2)

@@ -13,6 +13,7 @@ h follows rho by eq. 14, dh/dt = -h/(d rho) drho/dt (solver/evaluate.py).
 from numba import njit, prange
 
 from fvsph_cli.case.keys import FLOAT, INT, STR, Key, Table
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import kernel_dwdh
 from fvsph_cli.methods import pairs
 from fvsph_cli.methods.base import Method
@@ -78,7 +79,7 @@ def _coupled_sweep(dim, n_real, x, rho, h, m, start, idx, d0, hdot, d_new):
         d_new[i] = (d0[i] + others) / (1.0 - a_i * own)
 
 
-@njit(cache=True)
+@threaded_jit
 def solve_coupled_density(
     dim, n_real, x, rho, h, m, start, idx, d0, ghost_src, tol, max_iter, drho, hdot, d, d_new
 ):

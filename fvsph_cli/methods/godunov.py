@@ -37,6 +37,7 @@ import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.case.keys import STR, Key, Table
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import kernel_dwdr
 from fvsph_cli.methods.base import ITERATION_NONE, Method
 from fvsph_cli.methods.gradh import GradH
@@ -81,7 +82,7 @@ def acoustic_riemann(p_l, u_l, z_l, p_r, u_r, z_r):
     return p_star, u_star
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def gradient_pass(dim, n_real, x, v, rho, h, m, p, start, idx, grad_p, grad_v):
     """SPH difference gradients of p and v (grad_v row-major, [a, b] = d v_a / d x_b):
     grad q_i = sum_j V_j (q_j - q_i) grad_i W_ij."""
@@ -103,7 +104,7 @@ def gradient_pass(dim, n_real, x, v, rho, h, m, p, start, idx, grad_p, grad_v):
                     grad_v[i, 3 * a + b] += (v[j, a] - v[i, a]) * w_b
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def riemann_pass(
     muscl, dim, n_real, x, v, rho, h, m, p, cs, grad_p, grad_v, start, idx, acc, drho, du, mu_max
 ):

@@ -18,6 +18,7 @@ import math
 from numba import njit, prange
 
 from fvsph_cli.case.keys import FLOAT, INT, Key, Table
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import SUPPORT, kernel_dwdh, kernel_w
 from fvsph_cli.methods.base import Method
 from fvsph_cli.methods.fvsph import consistent_rates
@@ -83,7 +84,7 @@ def _newton_h(i, h_guess, eta, dim, x, m, start, idx, tol, max_iter):
     return hi, max_iter, change
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def summation_density(
     dim, n_real, x, m, h, eta, h_search, start, idx, tol, max_iter, rho, h_new, iterations,
     changes,

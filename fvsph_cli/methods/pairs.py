@@ -17,6 +17,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import (
     h_powers,
     kernel_dwdh_power,
@@ -67,7 +68,7 @@ def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
     return (pi if approaching else 0.0), (mu if approaching else 0.0)
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
                     f_max, f_sparse, flat, h_power, pair_kernel, own_kernel):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
@@ -115,7 +116,7 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
             g_own[i] = s_own
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def force_pass(
     form,
     dim,
@@ -327,7 +328,7 @@ def _inverse_divergence(dim, M, G):
     return div / scale
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def normalised_divergence_pass(dim, n_real, x, v, rho, h, m, start, idx, divv, shepard,
                                moments):  # fmt: skip
     """The first-order-consistent velocity divergence (Randles & Libersky 1996; Bonet & Lok
@@ -393,7 +394,7 @@ def free_surface(dim: int, n_real: int, arrays: dict, nbr) -> None:
     normalise_free_surface(n_real, a["density"], a["divv_norm"], a["shepard"], a["drho"])
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def summed_density_pass(dim, n_real, x, h, rho, weight, material, start, idx, ratio, offset):
     """ratio_i = sum_j weight_j W(r_ij, h_ij) / rho_i over i's own material, with the self
     term weight_i W(0, h_i): the density the particles' positions give over the integrated

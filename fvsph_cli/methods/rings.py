@@ -41,6 +41,7 @@ import math
 
 from numba import njit, prange
 
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import kernel_dwdr_power
 from fvsph_cli.methods.pairs import (
     MEAN_H,
@@ -68,7 +69,7 @@ def signed_power(r, k):
     return r if k == 1 else r * r
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def ring_areas(n_all, curvature, revolution, x, rho, m, area, unit):
     """a = m / (A_k |r|^k rho) over reals and ghosts (the meridian area each stands for), and
     the unit 'density' the continuity pass divides by (its sums are then area sums)."""
@@ -78,7 +79,7 @@ def ring_areas(n_all, curvature, revolution, x, rho, m, area, unit):
         unit[i] = 1.0
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def ring_force_pass(
     form,
     curvature,
@@ -182,7 +183,7 @@ def ring_force_pass(
         mu_max[i] = mu_i
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def curvilinear_terms(n_real, curvature, x, v, rho, p, acc, drho, du, drho_physical):
     """The hoop terms: dv_r/dt += k p/(rho r), du/dt -= k p v_r/(rho r) (exact partners),
     and the density's rate rho (d_area - k v_r/r) from the area sums' rate `drho`."""

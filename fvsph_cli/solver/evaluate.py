@@ -21,6 +21,7 @@ from fvsph_cli.burn import MODELS as BURN_MODELS
 from fvsph_cli.case.params import case_params
 from fvsph_cli.fields import Field, fields_for, ghost_fields
 from fvsph_cli.geometry.domain import Geometry
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.methods import method_for
 from fvsph_cli.methods.pairs import free_surface, summed_density_pass
 from fvsph_cli.methods.rings import RING_F_MAX, curvilinear_terms, ring_areas
@@ -80,7 +81,7 @@ SCRATCH_BYTES = _memory_quarter()  # ... once the neighbour scratch (n x the lon
 UNIT_BALL = {1: 2.0, 2: math.pi, 3: 4.0 * math.pi / 3.0}  # the nominal count: this (2 h/dx)^d
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def gather_rows(perm, n, sources, block):
     """block[k, i, :] = sources[k][perm[i], :]: fields of one rank into Morton order (each
     source an (N, components) view). One parallel loop per field: with the fields inside the
@@ -106,7 +107,7 @@ def cap_h(h: np.ndarray, h_initial: np.ndarray, ratio: float) -> int:
     return count
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def scatter_rates(perm, n, dim, density_s, h_s, acc_s, drho_s, du_s, mu_s, f_s, rho_rate_s, acc,
                   drho, du, dh, mu_max, f):  # fmt: skip
     """Rates back into state order; dh/dt from the continuity sums' rate drho_s over what
@@ -124,7 +125,7 @@ def scatter_rates(perm, n, dim, density_s, h_s, acc_s, drho_s, du_s, mu_s, f_s, 
         f[dst] = f_s[i]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def scatter_rows(perm, n, src, dst):
     """dst[perm[i], :] = src[i, :]: one Morton-ordered (N, components) array back."""
     for i in prange(n):
@@ -132,21 +133,21 @@ def scatter_rows(perm, n, src, dst):
             dst[perm[i], c] = src[i, c]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def gather_scalar(perm, n, src, dst):
     """dst[i] = src[perm[i]]: one state array into Morton order."""
     for i in prange(n):
         dst[i] = src[perm[i]]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def scatter_scalar(perm, n, src, dst):
     """dst[perm[i]] = src[i]: one Morton-ordered array back into state order."""
     for i in prange(n):
         dst[perm[i]] = src[i]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def ring_weights(n_all, area, rho, weight):
     """m / (A_k |r|^k) of each ring: its area times its density."""
     for i in prange(n_all):
@@ -170,7 +171,7 @@ def material_in_order(perm, n, ghost_src, material_state, out):
 FULL_NEIGHBOURHOOD_OFFSET = 0.05
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def apply_density_bound(n, ratio, offset, bound, below, dim, rho, h):
     """solver.density_bound and density_bound_below: where the positions' density is more
     than `bound` times the integrated one, or less than `below` times it in a full
@@ -187,7 +188,7 @@ def apply_density_bound(n, ratio, offset, bound, below, dim, rho, h):
     return count
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def _scale(n, src, factor, dst):
     for i in prange(n):
         dst[i] = factor * src[i]

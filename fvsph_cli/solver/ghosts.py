@@ -14,6 +14,8 @@ ghosts are rebuilt every step and never written out.
 
 from numba import njit, prange
 
+from fvsph_cli.jit import threaded_jit
+
 
 @njit(cache=True)
 def reflection_signs(t, axes):
@@ -30,7 +32,7 @@ def reflection_signs(t, axes):
     return s0, s1, s2
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def fill_ghosts(n_real, n_ghost, ghost_src, ghost_refl, rot, shift, block, rank, affine):
     """Write ghost rows n_real ... n_real + n_ghost - 1 of every field of `block`
     (fields, rows, components) of one rank from their source particles under their image

@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.fields import kicked_fields
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.solver.failures import Failure
 from fvsph_cli.solver.state import State
 
@@ -28,7 +29,7 @@ HEALTH_OK = 0
 NON_POSITIVE_RHO, NON_POSITIVE_H, COLLAPSED_H = 6, 7, 8
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def kick_drift(dt, x, v, acc, v_half, fields, rates, halves):
     """Half kick, full drift, and the predicted end-of-step values of every evolved field for
     the evaluation; each of `fields`, `rates`, `halves` is a tuple of (N, components) views."""
@@ -50,7 +51,7 @@ def kick_drift(dt, x, v, acc, v_half, fields, rates, halves):
                 q[i, c] = mid + half * r[i, c]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def kick(dt, v, acc, v_half, fields, rates, halves):
     """Second half kick with the rates at the end of the step (the same tuples, less the
     summed fields)."""

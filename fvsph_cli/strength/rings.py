@@ -37,6 +37,7 @@ import math
 
 from numba import njit, prange
 
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import kernel_dwdr
 from fvsph_cli.methods.rings import signed_power
 from fvsph_cli.strength.stress import _jaumann, artificial_weight, correct_gradient
@@ -50,7 +51,7 @@ def hoop_stress(curvature, S, i):
     return S[i, 4] + S[i, 8]
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def ring_stress_pass(curvature, dim, n_real, x, v, rho, h, area, S, R, spacing, material,
                      table, start, idx, exponent, corrected, acc, du, dS, strain_rate,
                      grad):  # fmt: skip

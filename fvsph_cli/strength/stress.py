@@ -26,6 +26,7 @@ import math
 
 from numba import njit, prange
 
+from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import kernel_w, pair_dwdr
 from fvsph_cli.strength.flow import FAILURE_STRAIN, MODEL, SHEAR, SPALL, flow_stress, temperature
 
@@ -75,7 +76,7 @@ def von_mises(S, i):
     return math.sqrt(1.5 * s2)
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def solid_after_eos(n, material, table, rho, u, p, cs, damage, temp):
     """After the EOS, for the particles of solid materials: the temperature; spall (damage
     = 1 where p < -spall_pressure); no tension once damaged; and the sound speed of the
@@ -93,7 +94,7 @@ def solid_after_eos(n, material, table, rho, u, p, cs, damage, temp):
             cs[i] = math.sqrt(cs[i] * cs[i] + 4.0 * row[SHEAR] / (3.0 * rho[i]))
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def artificial_stress(n_all, material, table, rho, p, S, epsilon, R, scratch):
     """R_i (n_all, 9): -epsilon sigma_k / rho_i^2 along each principal direction of
     sigma_i = -p_i I + S_i where sigma_k > 0 (tension), else 0; fluids and damaged particles
@@ -135,7 +136,7 @@ def artificial_weight(r, h_ij, spacing_ij, dim, exponent):
     return (kernel_w(r, h_ij, dim) / w_spacing) ** exponent
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def stress_pass(dim, n_real, x, v, rho, h, m, S, R, spacing, material, table, start, idx,
                 exponent, volume, corrected, acc, du, dS, strain_rate, grad, flat):  # fmt: skip
     """The deviatoric stress's (and the artificial stress's) momentum and energy rates added
@@ -283,7 +284,7 @@ def _jaumann(i, L, S, row, dS, strain_rate):
     strain_rate[i] = math.sqrt(2.0 / 3.0 * dd)
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def clip_to_yield(n, material, table, S, eps_p, strain_rate, temp, damage):
     """The predicted stress of an evaluation onto the yield surface (no plastic strain
     booked: the step's return does that, `radial_return`)."""
@@ -294,7 +295,7 @@ def clip_to_yield(n, material, table, S, eps_p, strain_rate, temp, damage):
         _return(i, row, S, eps_p, strain_rate, temp, damage, False)
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def radial_return(n, material, table, S, eps_p, strain_rate, temp, damage):
     """After the step: S onto the yield surface (Wilkins 1964), the plastic strain increment
     (sqrt(3/2 S:S) - Y) / (3 G), and failure where it reaches failure_strain. The count of
@@ -331,7 +332,7 @@ def _return(i, row, S, eps_p, strain_rate, temp, damage, book):
     return 1
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def balsara_factors(n, perm, material, table, grad, cs, h, out):
     """solver.viscosity.switch = "balsara": out_i = |div v| / (|div v| + |curl v| + 1e-4
     c/h) (Balsara 1995) of each solid from the evaluation's velocity gradient (`grad[:, :9]`,
@@ -349,7 +350,7 @@ def balsara_factors(n, perm, material, table, grad, cs, h, out):
         out[i] = div / (div + curl + 1e-4 * cs[i] / h[i])
 
 
-@njit(cache=True, parallel=True)
+@threaded_jit
 def gradient_density_rate(n_real, material, table, rho, grad, rho_rate):
     """solver.solid_density = "gradient": the solids' density rate -rho_i tr(L_i), L_i the
     step's velocity gradient (`grad[:, :9]`, corrected and with its hoop rates as the stress
