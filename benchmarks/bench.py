@@ -78,22 +78,52 @@ def bench(name: str, threads: int | None) -> dict:
     }  # fmt: skip
 
 
+REPEATS = 3  # scaling(), busy(): alternated, medians (a shared machine varies by tens of per cent)
+
+
+def _median_step(case_file: str, overrides: list[str], threads: int, warm: int = 3,
+                 steps: int = 10) -> dict:  # fmt: skip
+    """The median wall time of one step, each timed in the process (after `warm` steps), in
+    a fresh process. A whole run's marginal cost (`bench`) is a difference of two runs' wall
+    times; at 10k particles their 10 steps take 0.2 s, which a busy machine's start-up noise
+    swamps (2.1 and 3.5 µs per particle-step in two runs of one hour)."""
+    code = (
+        "import json, time, statistics\n"
+        "from fvsph_cli.case import load_case\n"
+        "from fvsph_cli.simulate import prepare\n"
+        "from fvsph_cli.solver.evaluate import Evaluator\n"
+        "from fvsph_cli.solver.integrate import leapfrog_step\n"
+        "from fvsph_cli.solver.run import next_dt\n"
+        "from fvsph_cli.threads import fix_threads\n"
+        f"fix_threads({threads})\n"
+        f"case = load_case({str(ROOT / 'cases' / case_file)!r}, {overrides!r})\n"
+        "state = prepare(case)\nev = Evaluator(case)\nev(state)\nwalls = []\n"
+        f"for k in range({warm + steps}):\n"
+        "    dt, _ = next_dt(state, case)\n    t0 = time.perf_counter()\n"
+        "    leapfrog_step(state, dt, ev)\n    walls.append(time.perf_counter() - t0)\n"
+        f"print(json.dumps({{'n': state.n, 's': statistics.median(walls[{warm}:])}}))\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
 def scaling(threads: int) -> None:
-    """Cost per particle-step against N (Sedov, whole cube) and against the thread count."""
+    """Cost per particle-step against N (Sedov, whole cube: the median step in the process,
+    the three sizes alternated REPEATS times, the median of those) and against the thread
+    count (`bench`)."""
     print("\n| scaling | particles | threads | s/step | particle-steps/s | µs per particle-step |")
     print("|---|---|---|---|---|---|")
-    for side in (22, 34, 53):  # about 10k, 40k, 150k particles
-        BENCHES[f"sedov {side}^3"] = (
-            "sedov_3d.toml",
-            [*WHOLE_CUBE, f"bodies.0.spacing={1.0 / side!r}"],
-            (3, 13),
-        )
-        r = bench(f"sedov {side}^3", threads)
-        print(
-            f"| N | {r['n_particles']} | {r['threads']} | {r['seconds_per_step']:.4g} "
-            f"| {r['particle_steps_per_s']:.3g} | {1e6 / r['particle_steps_per_s']:.2f} |",
-            flush=True,
-        )
+    sides = (22, 34, 53)  # about 10k, 40k, 150k particles
+    runs = {side: [] for side in sides}
+    for _ in range(REPEATS):
+        for side in sides:
+            spacing = [*WHOLE_CUBE, f"bodies.0.spacing={1.0 / side!r}"]
+            runs[side].append(_median_step("sedov_3d.toml", spacing, threads))
+    for side in sides:
+        n = runs[side][0]["n"]
+        per_step = sorted(r["s"] for r in runs[side])[REPEATS // 2]
+        print(f"| N | {n} | {threads} | {per_step:.4g} | {n / per_step:.3g} "
+              f"| {1e6 * per_step / n:.2f} |", flush=True)  # fmt: skip
     for n_threads in (1, 2):
         r = bench("shaped_charge_3d_quarter", n_threads)
         print(
@@ -126,9 +156,6 @@ def whole_runs(threads: int) -> None:
               f"| {1e6 * r['wall_s'] / (n * steps):.2f} "
               f"| {r['solver_bytes_per_particle'] / 1024:.2f} | {r['maxrss_kb'] / n:.2f} |",
               flush=True)  # fmt: skip
-
-
-REPEATS = 3  # busy(): alternated pairs, medians (a shared machine varies by tens of per cent)
 
 
 def busy() -> None:
