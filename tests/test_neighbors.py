@@ -45,8 +45,9 @@ def test_pairs_use_the_larger_h():
 
 # (dimension, particles, symmetry planes, walls): one leaf, a part-filled group, many
 # groups, two symmetry planes (four images), a tilted wall (an image whose box is not the
-# box's mirror) with a symmetry plane normal to it
+# box's mirror) with a symmetry plane normal to it; none (the search without images' code)
 LAYOUTS = [
+    (3, 1500, (), ()),
     (3, 5, ("x",), ()),
     (2, 37, ("x", "y"), ()),
     (3, 3001, ("x", "y"), ()),
@@ -85,10 +86,16 @@ def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetr
     want, want_counts = np.zeros((n, cap), np.int32), np.zeros(n, np.int64)
     args = (xs, hs, n, leaves, lo, hi, hmax, normals, offsets, rot, shift, ok, cap)
     worst = gather_pairs_per_particle(*args, want, want_counts)
-    assert np.any(want >= n)  # some images found: the test is not vacuous
+    assert ok.shape[0] == 1 or np.any(want >= n)  # images found: the test is not vacuous
     for leaf_room in (512, 3):
         got[:], got_counts[:] = -1, 0
         assert gather_pairs(*args, got, got_counts, leaf_room) == worst
+        assert np.array_equal(got_counts, want_counts)
+        for i in range(n):
+            assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i
+    if ok.shape[0] == 1:  # no mirrors: the specialisation without the images' code too
+        got[:], got_counts[:] = -1, 0
+        gather_pairs(xs, hs, n, leaves, lo, hi, hmax, None, *args[8:], got, got_counts)
         assert np.array_equal(got_counts, want_counts)
         for i in range(n):
             assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i

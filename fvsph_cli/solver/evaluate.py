@@ -317,20 +317,26 @@ class Evaluator:
         the memory would allow (the search's bound before it went by chunks: the same runs
         fail, naming the same particle)."""
         limit = max(self.neighbour_limit, SCRATCH_BYTES // (4 * n))
+        normals = self._search_normals()
         while True:
             scratch = self.ws.get("nb_scratch", last - first, np.int32, width=self.cap)
-            worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, self.normals, self.offsets,
+            worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, normals, self.offsets,
                                  self.rot, self.shift, self.image_ok, self.cap, scratch, counts,
                                  LEAF_ROOM, first, last)  # fmt: skip
             if worst > limit and worst > self.cap_at_start:
                 for rest in range(last, n, SEARCH_CHUNK):  # every count, for the report
-                    gather_pairs(xs, hs, n, leaves, lo, hi, hmax, self.normals, self.offsets,
+                    gather_pairs(xs, hs, n, leaves, lo, hi, hmax, normals, self.offsets,
                                  self.rot, self.shift, self.image_ok, self.cap, scratch, counts,
                                  LEAF_ROOM, rest, min(rest + SEARCH_CHUNK, n))  # fmt: skip
                 raise self._runaway(int(counts[:n].max()), counts[:n], hs, perm, state)
             if worst <= self.cap:
                 return scratch
             self.cap = int(1.2 * worst) + 8
+
+    def _search_normals(self) -> np.ndarray | None:
+        """The mirror planes' normals for `gather_pairs`; None without mirrors (its reals-only
+        specialisation)."""
+        return self.normals if self.image_ok.shape[0] > 1 else None
 
     def _runaway(self, worst: int, counts, hs, perm, state: State) -> Failure:
         k = int(np.argmax(counts))
