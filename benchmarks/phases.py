@@ -25,6 +25,8 @@ PHASES = {  # module -> functions timed there (module globals, so that callers s
         "number_ghosts",
         "compact_pairs",
         "pack_rows",
+        "lower_counts",
+        "full_rows",
         "ghost_indices",
         "scatter_rates",
         "fill_ghosts",

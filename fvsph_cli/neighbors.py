@@ -221,13 +221,13 @@ def _image_box(me, t, rot, shift, node_lo, node_hi):
 
 @njit(cache=True)
 def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
-                 node_hi, node_hmax, rot, shift, scratch, row0, counts, cap):  # fmt: skip
+                 node_hi, node_hmax, rot, shift, scratch, row0, counts, cap, upper):  # fmt: skip
     """Append to the list of each of the group's particles [first_i, last_i) its neighbours
     among the particles of the candidate leaves (node numbers, in increasing order): each
     leaf's box first, against the particle, then the leaf's particles one by one. t = 0: the
-    reals (code j, i itself skipped); t > 0: the neighbours of i's image under mirror image
-    t (code t n + j), for the particles with near[i - first_i] only. Particle i's list is
-    scratch row i - row0."""
+    reals (code j, i itself skipped; with `upper`, j > i only); t > 0: the neighbours of i's
+    image under mirror image t (code t n + j), for the particles with near[i - first_i]
+    only. Particle i's list is scratch row i - row0."""
     code_base = t * n
     for i in range(first_i, last_i):
         if t:
@@ -242,13 +242,16 @@ def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
             skip = i
         h_q = hs[i]
         c = counts[i]
+        lowest = i + 1 if upper and t == 0 else 0
         for k in range(n_found):
             node = leaves[k]
+            first = (node - n_leaves) * LEAF_SIZE
+            if first + LEAF_SIZE <= lowest:
+                continue
             reach = SUPPORT * max(h_q, node_hmax[node])
             if not _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
                 continue
-            first = (node - n_leaves) * LEAF_SIZE
-            for j in range(first, min(first + LEAF_SIZE, n)):
+            for j in range(max(first, lowest), min(first + LEAF_SIZE, n)):
                 if j == skip:
                     continue
                 d0 = q0 - xs[j, 0]
@@ -264,14 +267,15 @@ def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
 
 @njit(cache=True)
 def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, node_hmax,
-                 rot, shift, leaves, scratch, row0, counts, cap):  # fmt: skip
+                 rot, shift, leaves, scratch, row0, counts, cap, upper):  # fmt: skip
     """The neighbours of every particle of one group (the node `level` above the leaves,
     2^level leaves), or of their images under mirror image t, by one tree walk for the whole
     group: a node is entered if its box lies within 2 max(h_max(group), h_max(node)) of the
     group's box (or its image's: no pair of the two can be nearer); the leaves reached are
     collected in `leaves` (tested, by `_test_leaves`, when it is full and at the end). The
     walk visits leaves in increasing particle order, so each list comes out as `_query`'s:
-    the same pairs in the same order."""
+    the same pairs in the same order. With `upper` (t = 0), subtrees holding no particle
+    past the group's first are not entered."""
     me = (n_leaves >> level) + group
     first_i = (group << level) * LEAF_SIZE
     last_i = min(first_i + (LEAF_SIZE << level), n)
@@ -280,22 +284,30 @@ def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, n
     room = leaves.shape[0]
     n_found = 0
     node = 1
+    down = 0  # levels from node down to the leaves: its subtree ends before particle
+    while n_leaves >> down > 1:  # (((node + 1) << down) - n_leaves) LEAF_SIZE
+        down += 1
+    lowest = first_i + 1 if upper and t == 0 else 0
     while True:
         reach = SUPPORT * max(h_group, node_hmax[node])
-        if _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi) < reach * reach:
+        past = (((node + 1) << down) - n_leaves) * LEAF_SIZE > lowest
+        gap2 = _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi)
+        if past and gap2 < reach * reach:
             if node < n_leaves:
                 node = 2 * node
+                down -= 1
                 continue
             leaves[n_found] = node
             n_found += 1
         while node & 1:  # a right child: its parent's subtree is done
             node >>= 1
+            down += 1
         done = node == 0
         if n_found == room or (done and n_found > 0):
             # one call site: Numba inlines it once (its compile time was 8.4 s with four)
             _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
                          node_lo, node_hi, node_hmax, rot, shift, scratch, row0, counts,
-                         cap)  # fmt: skip
+                         cap, upper)  # fmt: skip
             n_found = 0
         if done:
             return
@@ -309,7 +321,8 @@ LEAF_ROOM = 512  # candidate leaves a group collects before testing them
 
 @threaded_jit
 def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offsets, rot, shift,
-                 ok, cap, scratch, counts, leaf_room=LEAF_ROOM, first=0, last=-1):  # fmt: skip
+                 ok, cap, scratch, counts, leaf_room=LEAF_ROOM, first=0, last=-1,
+                 upper=False):  # fmt: skip
     """Neighbour codes of the sorted reals i in [first, last) (last = -1: n; first a multiple
     of the group size) into scratch[i - first, :cap]; counts[i] may exceed cap (then the caller
     enlarges cap and calls again); returns the longest. Code j < n: real j; code t n + s: the
@@ -319,7 +332,9 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
     near (`_group_query`; only planes within reach of i are queried: every particle lies on
     the material side of every plane); normals None: no mirrors (the reals alone, compiled
     without the images' code: 1.7 s less compiling). `leaf_room`: the candidate leaves a
-    group collects before testing them (a test makes it small)."""
+    group collects before testing them (a test makes it small). `upper`: of the reals, only
+    j > i (each pair of reals tested once; `lower_counts` and `full_rows` make the whole
+    lists from these)."""
     n_images = ok.shape[0]
     reach_all = SUPPORT * node_hmax[1]
     level = min(GROUP_LEVEL, int(np.log2(n_leaves)))
@@ -338,7 +353,8 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
             for i in range(first_i, last_i):
                 counts[i] = 0
             _group_query(group, level, 0, near, xs, hs, n, n_leaves, node_lo, node_hi,
-                         node_hmax, rot, shift, leaves, scratch, first, counts, cap)  # fmt: skip
+                         node_hmax, rot, shift, leaves, scratch, first, counts, cap,
+                         upper)  # fmt: skip
             if normals is None:  # no mirrors: Numba prunes the images' code, never compiled
                 continue
             for t in range(1, n_images):
@@ -353,7 +369,7 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
                 if any_near:
                     _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi,
                                  node_hmax, rot, shift, leaves, scratch, first, counts,
-                                 cap)  # fmt: skip
+                                 cap, upper)  # fmt: skip
     worst = 0
     for i in range(first, last):
         worst = max(worst, counts[i])
@@ -410,6 +426,54 @@ def _copy_rows(first, last, scratch, counts, start, idx):
         row = scratch[i - first]
         for k in range(counts[i]):
             idx[s + k] = row[k]
+
+
+@njit(cache=True)
+def lower_counts(n, start, idx, lower):
+    """lower[j]: the reals k < j whose upper list (CSR start, idx from `gather_pairs` with
+    `upper`) holds j."""
+    for j in range(n):
+        lower[j] = 0
+    for k in range(n):
+        for e in range(start[k], start[k + 1]):
+            if idx[e] < n:
+                lower[idx[e]] += 1
+
+
+def full_rows(n, half_start, half_idx, lower, start, idx, fill):
+    """The whole lists (CSR start, idx; start filled from the counts) from the upper ones:
+    row i is the k < i that hold i (increasing k), then i's own upper list and images (as
+    `gather_pairs` wrote them): the lists of the search without `upper`, pair for pair."""
+    _offsets_of_rows(n, half_start, lower, start)
+    _copy_upper(n, half_start, half_idx, lower, start, idx)
+    _copy_lower(n, half_start, half_idx, start, idx, fill)
+
+
+@njit(cache=True)
+def _offsets_of_rows(n, half_start, lower, start):
+    start[0] = 0
+    for i in range(n):
+        start[i + 1] = start[i] + lower[i] + half_start[i + 1] - half_start[i]
+
+
+@threaded_jit
+def _copy_upper(n, half_start, half_idx, lower, start, idx):
+    for i in prange(n):
+        s = start[i] + lower[i] - half_start[i]
+        for e in range(half_start[i], half_start[i + 1]):
+            idx[s + e] = half_idx[e]
+
+
+@njit(cache=True)
+def _copy_lower(n, half_start, half_idx, start, idx, fill):
+    for j in range(n):
+        fill[j] = start[j]
+    for k in range(n):  # increasing k: each row's lower part in increasing order
+        for e in range(half_start[k], half_start[k + 1]):
+            j = half_idx[e]
+            if j < n:
+                idx[fill[j]] = k
+                fill[j] += 1
 
 
 @threaded_jit

@@ -93,12 +93,33 @@ def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetr
         assert np.array_equal(got_counts, want_counts)
         for i in range(n):
             assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i
+    _assert_upper_lists_make_the_whole(args, n, want, want_counts)
     if ok.shape[0] == 1:  # no mirrors: the specialisation without the images' code too
         got[:], got_counts[:] = -1, 0
         gather_pairs(xs, hs, n, leaves, lo, hi, hmax, None, *args[8:], got, got_counts)
         assert np.array_equal(got_counts, want_counts)
         for i in range(n):
             assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i
+
+
+def _assert_upper_lists_make_the_whole(args, n, want, want_counts):
+    """The search for j > i only (each pair of reals tested once), made whole by
+    `lower_counts` and `full_rows`, gives the lists `want`, pair for pair and in order."""
+    from fvsph_cli.neighbors import full_rows, gather_pairs, lower_counts
+
+    half, half_counts = np.full_like(want, -1), np.zeros(n, np.int64)
+    gather_pairs(*args, half, half_counts, 512, 0, -1, True)
+    assert half_counts.sum() < want_counts.sum()  # not the whole lists already
+    half_start = np.concatenate([[0], np.cumsum(half_counts)])
+    half_idx = np.concatenate([half[i, : half_counts[i]] for i in range(n)]).astype(np.int32)
+    lower = np.zeros(n, np.int64)
+    lower_counts(n, half_start, half_idx, lower)
+    start = np.zeros(n + 1, np.int64)
+    idx = np.full(int(want_counts.sum()), -1, np.int32)
+    full_rows(n, half_start, half_idx, lower, start, idx, np.zeros(n, np.int64))
+    assert np.array_equal(np.diff(start), want_counts)
+    for i in range(n):
+        assert np.array_equal(idx[start[i] : start[i + 1]], want[i, : want_counts[i]]), i
 
 
 def test_walk_per_group_counts_past_a_full_scratch():

@@ -29,8 +29,10 @@ from fvsph_cli.neighbors import (
     LEAF_ROOM,
     RADIX_BUCKETS,
     build_tree,
+    full_rows,
     gather_pairs,
     ghost_indices,
+    lower_counts,
     morton_keys,
     number_ghosts,
     pack_rows,
@@ -255,7 +257,8 @@ class Evaluator:
         # it in the mass form too, and takes 1 past the bound in both forms
         self.sparse_one = params.solver.fvsph.sparse_f == "one"
         self.f_sparse = 1.0 if self.sparse_one else RING_F_MAX
-        self.cap = FIRST_CAP
+        self.cap = FIRST_CAP  # the longest whole list's room (the runaway rule's)
+        self.half_cap = FIRST_CAP  # the scratch's room for the upper lists
         # a list 50 times the kernel's nominal count, and the n x cap scratch past a quarter
         # of the memory: a runaway h (a particle alone at a vacuum corner), which would take
         # all of it
@@ -277,8 +280,11 @@ class Evaluator:
         return perm
 
     def _pairs(self, xs, hs, n: int, perm: np.ndarray, state: State):
-        """Tree, neighbour codes (growing the scratch until every list fits) and ghosts.
-        Raises Failure("h_runaway") when a list passes `neighbour_limit`."""
+        """Tree, neighbour codes and ghosts. The search finds each pair of reals once (j > i:
+        `gather_pairs` with `upper`, by chunks into the half lists) and `full_rows` makes the
+        whole lists, pair for pair those of the search without `upper` (half the candidate
+        tests: the quarter charge's search at 21.6 us 39 -> 23 ms in isolation). Raises
+        Failure("h_runaway") when a list passes `neighbour_limit`."""
         ws = self.ws
         leaves = tree_leaves(n)
         lo = ws.get("node_lo", 2 * leaves, width=3)
@@ -286,23 +292,30 @@ class Evaluator:
         hmax = ws.get("node_hmax", 2 * leaves)
         build_tree(xs, hs, n, leaves, lo, hi, hmax)
         self.cap_at_start = self.cap
+        tree = (xs, hs, n, leaves, lo, hi, hmax)
         counts = ws.get("nb_counts", n, np.int64)
-        start = ws.get("nb_start", n + 1, np.int64)
-        start[0] = 0
-        idx = ws.get("nb_idx", 0, np.int32)
+        half_start = ws.get("nb_half_start", n + 1, np.int64)
+        half_start[0] = 0
+        half_idx = ws.get("nb_half_idx", 0, np.int32)
         for first in range(0, n, SEARCH_CHUNK):
             last = min(first + SEARCH_CHUNK, n)
-            scratch = self._search_chunk(xs, hs, n, leaves, lo, hi, hmax, counts, first, last,
-                                         perm, state)  # fmt: skip
-            total = int(start[first] + counts[first:last].sum())
-            idx = ws.grow("nb_idx", total, int(start[first]), np.int32)
-            pack_rows(first, last, scratch, counts, start, idx)
+            scratch = self._search_chunk(tree, counts, first, last, perm, state)
+            total = int(half_start[first] + counts[first:last].sum())
+            half_idx = ws.grow("nb_half_idx", total, int(half_start[first]), np.int32)
+            pack_rows(first, last, scratch, counts, half_start, half_idx)
+        lower = ws.get("nb_lower", n, np.int64)
+        lower_counts(n, half_start, half_idx, lower)
+        whole = ws.get("nb_whole_counts", n, np.int64)
+        np.add(lower, counts, out=whole)
+        self._check_lists(tree, whole, perm, state)
+        start = ws.get("nb_start", n + 1, np.int64)
+        idx = ws.get("nb_idx", int(half_start[n] + lower.sum()), np.int32)
+        full_rows(n, half_start, half_idx, lower, start, idx, ws.get("nb_fill", n, np.int64))
         n_images = self.image_ok.shape[0]
         n_codes = (n_images - 1) * n
         ghost_id = ws.get("ghost_id", n_codes, np.int64)
         ghost_src = ws.get("ghost_src", n_codes, np.int64)
         ghost_refl = ws.get("ghost_refl", n_codes, np.int64)
-        idx = idx[: int(start[n])]
         n_ghost = 0
         if n_images > 1:  # (not compiled at all by a case without mirrors)
             n_ghost = number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl)
@@ -310,28 +323,51 @@ class Evaluator:
             ghost_indices(n, start, idx, ghost_id)
         return (start, idx), ghost_src[:n_ghost], ghost_refl[:n_ghost]
 
-    def _search_chunk(self, xs, hs, n, leaves, lo, hi, hmax, counts, first, last, perm, state):
-        """The scratch rows of the lists of [first, last), grown until the longest fits.
-        Raises Failure("h_runaway") when a list is longer than the room the evaluation
-        started with and than `neighbour_limit` and the n x longest list scratch a quarter of
-        the memory would allow (the search's bound before it went by chunks: the same runs
-        fail, naming the same particle)."""
-        limit = max(self.neighbour_limit, SCRATCH_BYTES // (4 * n))
+    def _limit(self, n: int) -> int:
+        return max(self.neighbour_limit, SCRATCH_BYTES // (4 * n))
+
+    def _search_chunk(self, tree, counts, first, last, perm, state):
+        """The scratch rows of the upper lists of [first, last) (the reals j > i, then the
+        images), grown until the longest fits. A half list past the limit (below) makes its
+        whole list pass it: `_runaway` then, before the scratch grows."""
+        n = tree[2]
         normals = self._search_normals()
         while True:
-            scratch = self.ws.get("nb_scratch", last - first, np.int32, width=self.cap)
-            worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, normals, self.offsets,
-                                 self.rot, self.shift, self.image_ok, self.cap, scratch, counts,
-                                 LEAF_ROOM, first, last)  # fmt: skip
-            if worst > limit and worst > self.cap_at_start:
-                for rest in range(last, n, SEARCH_CHUNK):  # every count, for the report
-                    gather_pairs(xs, hs, n, leaves, lo, hi, hmax, normals, self.offsets,
-                                 self.rot, self.shift, self.image_ok, self.cap, scratch, counts,
-                                 LEAF_ROOM, rest, min(rest + SEARCH_CHUNK, n))  # fmt: skip
-                raise self._runaway(int(counts[:n].max()), counts[:n], hs, perm, state)
-            if worst <= self.cap:
+            scratch = self.ws.get("nb_scratch", last - first, np.int32, width=self.half_cap)
+            worst = gather_pairs(*tree, normals, self.offsets, self.rot, self.shift,
+                                 self.image_ok, self.half_cap, scratch, counts, LEAF_ROOM,
+                                 first, last, True)  # fmt: skip
+            if worst > self._limit(n) and worst > self.cap_at_start:
+                raise self._runaway_counted(tree, perm, state)
+            if worst <= self.half_cap:
                 return scratch
-            self.cap = int(1.2 * worst) + 8
+            self.half_cap = int(1.2 * worst) + 8
+
+    def _check_lists(self, tree, whole, perm, state) -> None:
+        """The whole lists' rule of the search before it found each pair once, chunk by
+        chunk (so that the same runs fail, naming the same particle, and `cap` grows as it
+        did): Failure("h_runaway") when a chunk's longest list is longer than the room the
+        evaluation started with and than `neighbour_limit` and the n x longest list scratch
+        a quarter of the memory would allow."""
+        n = tree[2]
+        for first in range(0, n, SEARCH_CHUNK):
+            worst = int(whole[first : min(first + SEARCH_CHUNK, n)].max())
+            if worst > self._limit(n) and worst > self.cap_at_start:
+                raise self._runaway(int(whole.max()), whole, tree[1], perm, state)
+            if worst > self.cap:
+                self.cap = int(1.2 * worst) + 8
+
+    def _runaway_counted(self, tree, perm, state) -> Failure:
+        """`_runaway` with every whole list counted (the search without `upper`, counting
+        on past a small scratch)."""
+        n = tree[2]
+        counts = self.ws.get("nb_whole_counts", n, np.int64)
+        scratch = self.ws.get("nb_scratch", SEARCH_CHUNK, np.int32, width=1)
+        for first in range(0, n, SEARCH_CHUNK):
+            gather_pairs(*tree, self._search_normals(), self.offsets, self.rot, self.shift,
+                         self.image_ok, 1, scratch, counts, LEAF_ROOM, first,
+                         min(first + SEARCH_CHUNK, n))  # fmt: skip
+        return self._runaway(int(counts.max()), counts, tree[1], perm, state)
 
     def _search_normals(self) -> np.ndarray | None:
         """The mirror planes' normals for `gather_pairs`; None without mirrors (its reals-only
