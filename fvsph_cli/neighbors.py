@@ -428,25 +428,37 @@ def _copy_rows(first, last, scratch, counts, start, idx):
             idx[s + k] = row[k]
 
 
-@njit(cache=True)
-def lower_counts(n, start, idx, lower):
+@threaded_jit
+def lower_counts(n, start, idx, blocks, lower):
     """lower[j]: the reals k < j whose upper list (CSR start, idx from `gather_pairs` with
-    `upper`) holds j."""
-    for j in range(n):
-        lower[j] = 0
-    for k in range(n):
-        for e in range(start[k], start[k + 1]):
-            if idx[e] < n:
-                lower[idx[e]] += 1
+    `upper`) holds j; blocks[b, j]: those of the b-th of blocks.shape[0] equal ranges of k
+    (one per thread: each counts its own row, no two threads write one entry)."""
+    n_blocks = blocks.shape[0]
+    for b in prange(n_blocks):
+        row = blocks[b]
+        for j in range(n):
+            row[j] = 0
+        for k in range(b * n // n_blocks, (b + 1) * n // n_blocks):
+            for e in range(start[k], start[k + 1]):
+                j = idx[e]
+                if j < n:
+                    row[j] += 1
+    for j in prange(n):
+        total = 0
+        for b in range(n_blocks):
+            total += blocks[b, j]
+        lower[j] = total
 
 
-def full_rows(n, half_start, half_idx, lower, start, idx, fill):
+def full_rows(n, half_start, half_idx, lower, blocks, start, idx):
     """The whole lists (CSR start, idx; start filled from the counts) from the upper ones:
     row i is the k < i that hold i (increasing k), then i's own upper list and images (as
-    `gather_pairs` wrote them): the lists of the search without `upper`, pair for pair."""
+    `gather_pairs` wrote them): the lists of the search without `upper`, pair for pair.
+    `blocks`: `lower_counts`'s (overwritten), whatever its number of blocks."""
     _offsets_of_rows(n, half_start, lower, start)
     _copy_upper(n, half_start, half_idx, lower, start, idx)
-    _copy_lower(n, half_start, half_idx, start, idx, fill)
+    _block_positions(n, start, blocks)
+    _copy_lower(n, half_start, half_idx, blocks, idx)
 
 
 @njit(cache=True)
@@ -464,16 +476,28 @@ def _copy_upper(n, half_start, half_idx, lower, start, idx):
             idx[s + e] = half_idx[e]
 
 
-@njit(cache=True)
-def _copy_lower(n, half_start, half_idx, start, idx, fill):
-    for j in range(n):
-        fill[j] = start[j]
-    for k in range(n):  # increasing k: each row's lower part in increasing order
-        for e in range(half_start[k], half_start[k + 1]):
-            j = half_idx[e]
-            if j < n:
-                idx[fill[j]] = k
-                fill[j] += 1
+@threaded_jit
+def _block_positions(n, start, blocks):
+    """blocks[b, j]: where block b's first entry of row j goes (the blocks before it first)."""
+    for j in prange(n):
+        position = start[j]
+        for b in range(blocks.shape[0]):
+            count = blocks[b, j]
+            blocks[b, j] = position
+            position += count
+
+
+@threaded_jit
+def _copy_lower(n, half_start, half_idx, blocks, idx):
+    n_blocks = blocks.shape[0]
+    for b in prange(n_blocks):
+        position = blocks[b]
+        for k in range(b * n // n_blocks, (b + 1) * n // n_blocks):  # increasing k
+            for e in range(half_start[k], half_start[k + 1]):
+                j = half_idx[e]
+                if j < n:
+                    idx[position[j]] = k
+                    position[j] += 1
 
 
 @threaded_jit

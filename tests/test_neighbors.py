@@ -112,14 +112,15 @@ def _assert_upper_lists_make_the_whole(args, n, want, want_counts):
     assert half_counts.sum() < want_counts.sum()  # not the whole lists already
     half_start = np.concatenate([[0], np.cumsum(half_counts)])
     half_idx = np.concatenate([half[i, : half_counts[i]] for i in range(n)]).astype(np.int32)
-    lower = np.zeros(n, np.int64)
-    lower_counts(n, half_start, half_idx, lower)
-    start = np.zeros(n + 1, np.int64)
-    idx = np.full(int(want_counts.sum()), -1, np.int32)
-    full_rows(n, half_start, half_idx, lower, start, idx, np.zeros(n, np.int64))
-    assert np.array_equal(np.diff(start), want_counts)
-    for i in range(n):
-        assert np.array_equal(idx[start[i] : start[i + 1]], want[i, : want_counts[i]]), i
+    for n_blocks in (1, 3):  # the threads' blocks of the transposition: any number
+        lower, blocks = np.zeros(n, np.int64), np.zeros((n_blocks, n), np.int64)
+        lower_counts(n, half_start, half_idx, blocks, lower)
+        start = np.zeros(n + 1, np.int64)
+        idx = np.full(int(want_counts.sum()), -1, np.int32)
+        full_rows(n, half_start, half_idx, lower, blocks, start, idx)
+        assert np.array_equal(np.diff(start), want_counts)
+        for i in range(n):
+            assert np.array_equal(idx[start[i] : start[i + 1]], want[i, : want_counts[i]]), i
 
 
 def test_walk_per_group_counts_past_a_full_scratch():

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 import os
 
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -53,6 +54,7 @@ from fvsph_cli.strength.stress import (
     radial_return,
     stress_pass,
 )
+from fvsph_cli.threads import one_thread
 
 # work arrays of the shared pair terms (methods/pairs.py), in Morton order over reals and
 # ghosts; a method adds its own (Method.work)
@@ -304,13 +306,15 @@ class Evaluator:
             half_idx = ws.grow("nb_half_idx", total, int(half_start[first]), np.int32)
             pack_rows(first, last, scratch, counts, half_start, half_idx)
         lower = ws.get("nb_lower", n, np.int64)
-        lower_counts(n, half_start, half_idx, lower)
+        n_blocks = 1 if one_thread() else numba.get_num_threads()
+        blocks = ws.get("nb_blocks", n_blocks * n, np.int64).reshape(n_blocks, n)
+        lower_counts(n, half_start, half_idx, blocks, lower)
         whole = ws.get("nb_whole_counts", n, np.int64)
         np.add(lower, counts, out=whole)
         self._check_lists(tree, whole, perm, state)
         start = ws.get("nb_start", n + 1, np.int64)
         idx = ws.get("nb_idx", int(half_start[n] + lower.sum()), np.int32)
-        full_rows(n, half_start, half_idx, lower, start, idx, ws.get("nb_fill", n, np.int64))
+        full_rows(n, half_start, half_idx, lower, blocks, start, idx)
         n_images = self.image_ok.shape[0]
         n_codes = (n_images - 1) * n
         ghost_id = ws.get("ghost_id", n_codes, np.int64)
