@@ -30,7 +30,9 @@ WHOLE_CUBE = [  # the Sedov case as the whole cube (74,088 particles), no mirror
     "deposits.0.energy=1.0",
 ]
 BENCHES = {
-    "sedov_3d (whole cube)": ("sedov_3d.toml", WHOLE_CUBE, (5, 25)),
+    # steps 10 to 40, as PySPH's side (pysph_sedov.py): 30 steps, not 20 (on a shared
+    # machine 20 steps gave 0.175 and 0.227 s a step two minutes apart)
+    "sedov_3d (whole cube)": ("sedov_3d.toml", WHOLE_CUBE, (10, 40)),
     "shaped_charge_3d": ("shaped_charge_3d.toml", [], (5, 25)),
     "shaped_charge_3d_quarter": ("shaped_charge_3d_quarter.toml", [], (5, 45)),
     "tnt_slab_1d": ("tnt_slab_1d.toml", [], (50, 550)),
