@@ -4,10 +4,11 @@ A run on one thread (`threads.py`: every case under SERIAL_BELOW particles, and 
 --threads 1) gains nothing from a `prange` loop and pays for it twice: Numba compiles a
 parallel function's loops into gufuncs, about 1.5 times as long as the same function compiled
 serially (the 1D slab's first run with an empty cache: 27.1 s, 19.1 of them compiling the
-parallel functions; with every function serial, 17.8 s), and every call starts the threading
-layer's workers. So each `@threaded_jit` function is two: `@njit(cache=True, parallel=True)`
-and the same code compiled with `prange` a plain `range`, each compiled the first time a run
-with its thread count calls it. Every parallel loop here writes only its own iteration's
+parallel functions; with every function serial, 17.8 s), and every call enters a parallel
+region (the workers woken and joined) for loops of a few hundred particles. So each
+`@threaded_jit` function is two: `@njit(cache=True, parallel=True)` and the same code
+compiled with `prange` a plain `range`, each compiled the first time a run with its thread
+count calls it. Every parallel loop here writes only its own iteration's
 entries (no floating-point reductions across iterations), so the two give the same bits: the
 regression matrix, recorded with the parallel code, runs its reduced cases on one thread.
 

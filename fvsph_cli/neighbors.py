@@ -331,7 +331,7 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
     of 16 particles for the reals and one per mirror image that some particle of the group is
     near (`_group_query`; only planes within reach of i are queried: every particle lies on
     the material side of every plane); normals None: no mirrors (the reals alone, compiled
-    without the images' code: 1.7 s less compiling). `leaf_room`: the candidate leaves a
+    without the images' code: 1.3 s less compiling, serial). `leaf_room`: the candidate leaves a
     group collects before testing them (a test makes it small). `upper`: of the reals, only
     j > i (each pair of reals tested once; `lower_counts` and `full_rows` make the whole
     lists from these)."""

@@ -94,11 +94,14 @@ METHODS = ("fvsph",)  # the default; --all-methods adds the others (methods/__in
 
 
 def thread_counts() -> tuple[int, ...]:
-    """1 (the serial twins, `jit.py`: runs under threads.SERIAL_BELOW particles) and, on a
-    machine with more than one core, 2 (the parallel code of larger runs)."""
+    """1 (the serial twins, `jit.py`: runs under threads.SERIAL_BELOW particles) and, where
+    runs may use more than one thread (cores and NUMBA_NUM_THREADS), 2 (the parallel code of
+    larger runs)."""
+    import numba
+
     from fvsph_cli.threads import usable_cores
 
-    return (1, 2) if usable_cores() > 1 else (1,)
+    return (1, 2) if min(usable_cores(), numba.config.NUMBA_NUM_THREADS) > 1 else (1,)
 
 
 def run_scene(name: str, method: str, folder: Path, threads: int | None = None) -> None:

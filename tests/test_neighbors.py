@@ -57,7 +57,8 @@ LAYOUTS = [
 
 
 @pytest.mark.parametrize(("dim", "n", "symmetry", "walls"), LAYOUTS)
-def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetry, walls):
+def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(monkeypatch, dim, n, symmetry,
+                                                                 walls):  # fmt: skip
     """The search with one tree walk per group of particles (and per image a group is near)
     finds every list of the walk per particle, in the same order: the results are bit for
     bit those of the older search. h spread 30-fold; with a candidate buffer of 3 leaves as
@@ -93,7 +94,7 @@ def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetr
         assert np.array_equal(got_counts, want_counts)
         for i in range(n):
             assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i
-    _assert_upper_lists_make_the_whole(args, n, want, want_counts)
+    _assert_upper_lists_make_the_whole(monkeypatch, args, n, want, want_counts)
     if ok.shape[0] == 1:  # no mirrors: the specialisation without the images' code too
         got[:], got_counts[:] = -1, 0
         gather_pairs(xs, hs, n, leaves, lo, hi, hmax, None, *args[8:], got, got_counts)
@@ -102,25 +103,31 @@ def test_walk_per_group_gives_the_lists_of_the_walk_per_particle(dim, n, symmetr
             assert np.array_equal(got[i, : got_counts[i]], want[i, : want_counts[i]]), i
 
 
-def _assert_upper_lists_make_the_whole(args, n, want, want_counts):
+def _assert_upper_lists_make_the_whole(monkeypatch, args, n, want, want_counts):
     """The search for j > i only (each pair of reals tested once), made whole by
-    `lower_counts` and `full_rows`, gives the lists `want`, pair for pair and in order."""
+    `lower_counts` and `full_rows`, gives the lists `want`, pair for pair and in order: the
+    serial and the parallel code (`jit.py`), with a candidate buffer of 3 leaves too."""
+    from fvsph_cli import threads
     from fvsph_cli.neighbors import full_rows, gather_pairs, lower_counts
 
-    half, half_counts = np.full_like(want, -1), np.zeros(n, np.int64)
-    gather_pairs(*args, half, half_counts, 512, 0, -1, True)
-    assert half_counts.sum() < want_counts.sum()  # not the whole lists already
-    half_start = np.concatenate([[0], np.cumsum(half_counts)])
-    half_idx = np.concatenate([half[i, : half_counts[i]] for i in range(n)]).astype(np.int32)
-    for n_blocks in (1, 3):  # the threads' blocks of the transposition: any number
-        lower, blocks = np.zeros(n, np.int64), np.zeros((n_blocks, n), np.int64)
-        lower_counts(n, half_start, half_idx, blocks, lower)
-        start = np.zeros(n + 1, np.int64)
-        idx = np.full(int(want_counts.sum()), -1, np.int32)
-        full_rows(n, half_start, half_idx, lower, blocks, start, idx)
-        assert np.array_equal(np.diff(start), want_counts)
-        for i in range(n):
-            assert np.array_equal(idx[start[i] : start[i + 1]], want[i, : want_counts[i]]), i
+    for twin, running in (("serial", 1), ("parallel", 2)):
+        monkeypatch.setattr(threads, "_running", running)
+        for leaf_room in (512, 3):
+            half, half_counts = np.full_like(want, -1), np.zeros(n, np.int64)
+            getattr(gather_pairs, twin)(*args, half, half_counts, leaf_room, 0, -1, True)
+            assert half_counts.sum() < want_counts.sum()  # not the whole lists already
+            half_start = np.concatenate([[0], np.cumsum(half_counts)])
+            half_idx = np.concatenate([half[i, : half_counts[i]] for i in range(n)])
+            for n_blocks in (1, 3):  # the threads' blocks of the transposition: any number
+                lower, blocks = np.zeros(n, np.int64), np.zeros((n_blocks, n), np.int64)
+                lower_counts(n, half_start, half_idx.astype(np.int32), blocks, lower)
+                start = np.zeros(n + 1, np.int64)
+                idx = np.full(int(want_counts.sum()), -1, np.int32)
+                full_rows(n, half_start, half_idx.astype(np.int32), lower, blocks, start, idx)
+                assert np.array_equal(np.diff(start), want_counts)
+                for i in range(n):
+                    row = idx[start[i] : start[i + 1]]
+                    assert np.array_equal(row, want[i, : want_counts[i]]), (twin, i)
 
 
 def test_walk_per_group_counts_past_a_full_scratch():

@@ -33,6 +33,7 @@ def test_idle_cores_is_measured_between_zero_and_the_cpu_count():
 def test_a_fixed_count_is_kept(monkeypatch):
     before = numba.get_num_threads()
     monkeypatch.setattr(threads, "_fixed", None)
+    monkeypatch.setattr(threads, "_running", threads._running)  # restored after the test
     monkeypatch.setattr(threads, "idle_cores", lambda *a: 0.0)
     try:
         assert threads.choose_threads(10**6) == 1  # a busy machine: one thread

@@ -64,4 +64,7 @@ def test_warmup_compiles_the_parallel_code_where_runs_would_use_it(monkeypatch):
     monkeypatch.setattr("fvsph_cli.threads.usable_cores", lambda: 1)
     assert warmup.thread_counts() == (1,)
     monkeypatch.setattr("fvsph_cli.threads.usable_cores", lambda: 4)
+    monkeypatch.setattr("numba.config.NUMBA_NUM_THREADS", 4)
     assert warmup.thread_counts() == (1, 2)
+    monkeypatch.setattr("numba.config.NUMBA_NUM_THREADS", 1)  # runs can have one thread only
+    assert warmup.thread_counts() == (1,)

@@ -64,6 +64,7 @@ CORE_RATES = ("acc", "drho", "du", "dh")  # scattered by scatter_rates (dh from 
 # solver.free_surface = "normalised": its divergence, Shepard sums and moment scratch
 FREE_SURFACE_WORK = ("divv_norm", "shepard", ("moments", 18))
 FIRST_CAP = 32  # initial room per particle in the neighbour scratch; grows to the largest list
+MAX_BLOCKS = 8  # the search's transposition: at most this many blocks of n int64 counts
 # the search fills the scratch for this many particles at a time and packs it into the CSR
 # lists: the scratch holds a chunk's longest list for each, not all n particles' (2.8 of the
 # 4.2 KiB per particle of the 3D quarter charge at its end, before); a multiple of 16, the
@@ -306,7 +307,7 @@ class Evaluator:
             half_idx = ws.grow("nb_half_idx", total, int(half_start[first]), np.int32)
             pack_rows(first, last, scratch, counts, half_start, half_idx)
         lower = ws.get("nb_lower", n, np.int64)
-        n_blocks = 1 if one_thread() else numba.get_num_threads()
+        n_blocks = 1 if one_thread() else min(numba.get_num_threads(), MAX_BLOCKS)
         blocks = ws.get("nb_blocks", n_blocks * n, np.int64).reshape(n_blocks, n)
         lower_counts(n, half_start, half_idx, blocks, lower)
         whole = ws.get("nb_whole_counts", n, np.int64)
@@ -366,11 +367,11 @@ class Evaluator:
         on past a small scratch)."""
         n = tree[2]
         counts = self.ws.get("nb_whole_counts", n, np.int64)
-        scratch = self.ws.get("nb_scratch", SEARCH_CHUNK, np.int32, width=1)
+        scratch = self.ws.get("nb_scratch", min(SEARCH_CHUNK, n), np.int32, width=1)
         for first in range(0, n, SEARCH_CHUNK):
             gather_pairs(*tree, self._search_normals(), self.offsets, self.rot, self.shift,
                          self.image_ok, 1, scratch, counts, LEAF_ROOM, first,
-                         min(first + SEARCH_CHUNK, n))  # fmt: skip
+                         min(first + SEARCH_CHUNK, n), False)  # fmt: skip
         return self._runaway(int(counts.max()), counts, tree[1], perm, state)
 
     def _search_normals(self) -> np.ndarray | None:

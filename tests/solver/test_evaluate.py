@@ -121,3 +121,31 @@ def test_runaway_names_the_same_particle_whatever_the_chunk(monkeypatch):
         reasons[size] = (err.value.code, str(err.value), tuple(err.value.ids))
     assert reasons[10**9] == reasons[16]
     assert reasons[16][0] == "h_runaway" and reasons[16][2] == (state.ids[k],)
+
+
+def test_runaway_of_a_whole_list_whose_half_is_short(monkeypatch):
+    """The search finds each pair once (j > i) and makes the lists whole: a list past the
+    limit whose half is not (the longest half under the limit, the longest whole list over
+    it) fails the evaluation too, naming the particle with the longest whole list; under the
+    limit the room `cap` grows to 1.2 times the longest whole list, as before the halves."""
+    from fvsph_cli.solver import evaluate
+    from fvsph_cli.solver.failures import Failure
+
+    case, state = _sedov_octant()
+    k = state.n - 3
+    state.h[k] *= 2.0
+    monkeypatch.setattr(evaluate, "SCRATCH_BYTES", 0)
+    ev = Evaluator(case)
+    ev(state)
+    whole = ev.ws.get("nb_whole_counts", state.n, np.int64).copy()
+    half = ev.ws.get("nb_counts", state.n, np.int64).copy()
+    assert ev.cap == int(1.2 * whole.max()) + 8
+    limit = (int(half.max()) + int(whole.max())) // 2
+    assert half.max() < limit < whole.max()
+    ev = Evaluator(case)
+    ev.neighbour_limit = limit
+    with pytest.raises(Failure) as err:
+        ev(state)
+    perm = ev.ws.get("perm", state.n, np.int64)
+    assert err.value.code == "h_runaway"
+    assert tuple(err.value.ids) == (state.ids[perm[int(np.argmax(whole))]],)
