@@ -187,7 +187,8 @@ def run(case_file, outdir, overrides, threads, max_steps, quiet, verbose, force)
 @click.option("--all-methods", is_flag=True, help="Every solver.method, not only the default.")
 def warmup(jobs, all_methods) -> None:
     """Compile the solver for this machine: a few tiny scenes (1D, 3D, r-z, metals) for a few
-    steps each, side by side, so that the first real run does not wait for Numba."""
+    steps each, on one thread and on two, side by side, so that the first real run does not
+    wait for Numba."""
     from fvsph_cli.methods import METHODS
     from fvsph_cli.warmup import METHODS as DEFAULT
     from fvsph_cli.warmup import warm
