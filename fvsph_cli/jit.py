@@ -61,10 +61,13 @@ class ThreadedFunction:
         functools.update_wrapper(self, fn)
         self.py_func = fn
         self.parallel = njit(cache=True, parallel=True)(fn)
+        self._serial: Dispatcher | None = None
 
     @property
     def serial(self) -> Dispatcher:
-        return serial_twin(self.py_func)
+        if self._serial is None:  # at the first call: the module is complete by then
+            self._serial = serial_twin(self.py_func)
+        return self._serial
 
     def __call__(self, *args, **kwargs):
         if threads.one_thread():

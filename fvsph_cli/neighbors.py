@@ -450,22 +450,17 @@ def lower_counts(n, start, idx, blocks, lower):
         lower[j] = total
 
 
-def full_rows(n, half_start, half_idx, lower, blocks, start, idx):
-    """The whole lists (CSR start, idx; start filled from the counts) from the upper ones:
-    row i is the k < i that hold i (increasing k), then i's own upper list and images (as
-    `gather_pairs` wrote them): the lists of the search without `upper`, pair for pair.
-    `blocks`: `lower_counts`'s (overwritten), whatever its number of blocks."""
-    _offsets_of_rows(n, half_start, lower, start)
+def full_rows(n, half_start, half_idx, lower, whole, blocks, start, idx):
+    """The whole lists (CSR start, idx; start filled from their lengths `whole`, lower plus
+    the upper lists') from the upper ones: row i is the k < i that hold i (increasing k),
+    then i's own upper list and images (as `gather_pairs` wrote them): the lists of the
+    search without `upper`, pair for pair. `blocks`: `lower_counts`'s (overwritten),
+    whatever its number of blocks."""
+    start[0] = 0
+    _offsets(0, n, whole, start)
     _copy_upper(n, half_start, half_idx, lower, start, idx)
     _block_positions(n, start, blocks)
     _copy_lower(n, half_start, half_idx, blocks, idx)
-
-
-@njit(cache=True)
-def _offsets_of_rows(n, half_start, lower, start):
-    start[0] = 0
-    for i in range(n):
-        start[i + 1] = start[i] + lower[i] + half_start[i + 1] - half_start[i]
 
 
 @threaded_jit

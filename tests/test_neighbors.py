@@ -123,7 +123,9 @@ def _assert_upper_lists_make_the_whole(monkeypatch, args, n, want, want_counts):
                 lower_counts(n, half_start, half_idx.astype(np.int32), blocks, lower)
                 start = np.zeros(n + 1, np.int64)
                 idx = np.full(int(want_counts.sum()), -1, np.int32)
-                full_rows(n, half_start, half_idx.astype(np.int32), lower, blocks, start, idx)
+                whole = lower + half_counts
+                full_rows(n, half_start, half_idx.astype(np.int32), lower, whole, blocks, start,
+                          idx)  # fmt: skip
                 assert np.array_equal(np.diff(start), want_counts)
                 for i in range(n):
                     row = idx[start[i] : start[i + 1]]

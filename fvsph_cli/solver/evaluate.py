@@ -314,8 +314,8 @@ class Evaluator:
         np.add(lower, counts, out=whole)
         self._check_lists(tree, whole, perm, state)
         start = ws.get("nb_start", n + 1, np.int64)
-        idx = ws.get("nb_idx", int(half_start[n] + lower.sum()), np.int32)
-        full_rows(n, half_start, half_idx, lower, blocks, start, idx)
+        idx = ws.get("nb_idx", int(whole.sum()), np.int32)
+        full_rows(n, half_start, half_idx, lower, whole, blocks, start, idx)
         n_images = self.image_ok.shape[0]
         n_codes = (n_images - 1) * n
         ghost_id = ws.get("ghost_id", n_codes, np.int64)
