@@ -109,3 +109,49 @@ def pair_dwdr(r: float, h: float, dim: int, flat: bool) -> float:
     if flat:
         return sigma(dim) * shape_df_flat(r / h) / h ** (dim + 1)
     return kernel_dwdr(r, h, dim)
+
+
+# The pair loops take each particle's 1/h and 1/h^(d+1) (`inverse_powers`) and multiply: a
+# division per kernel value cost more than the rest of it (the continuity pass made 7 per
+# pair). Products round differently from the quotients above, by an ulp or so.
+
+
+@njit(cache=True)
+def inverse_power(inverse_h: float, dim: int) -> float:
+    """(1/h)^(d+1) by products."""
+    square = inverse_h * inverse_h
+    if dim == 1:
+        return square
+    if dim == 2:
+        return square * inverse_h
+    return square * square
+
+
+@njit(cache=True)
+def inverse_powers(n: int, dim: int, h, inverse_h, inverse_h_power) -> None:
+    """inverse_h_i = 1/h_i and inverse_h_power_i = 1/h_i^(d+1), once per particle."""
+    for i in range(n):
+        inverse = 1.0 / h[i]
+        inverse_h[i] = inverse
+        inverse_h_power[i] = inverse_power(inverse, dim)
+
+
+@njit(cache=True)
+def dwdr_inverse(r: float, inverse_h: float, inverse_h_power: float, dim: int) -> float:
+    """dW/dr from 1/h and 1/h^(d+1)."""
+    return sigma(dim) * shape_df(r * inverse_h) * inverse_h_power
+
+
+@njit(cache=True)
+def dwdh_inverse(r: float, inverse_h: float, inverse_h_power: float, dim: int) -> float:
+    """dW/dh from 1/h and 1/h^(d+1)."""
+    q = r * inverse_h
+    return -sigma(dim) * (dim * shape_f(q) + q * shape_df(q)) * inverse_h_power
+
+
+@njit(cache=True)
+def pair_dwdr_inverse(r: float, inverse_h: float, dim: int, flat: bool) -> float:
+    """`pair_dwdr` from 1/h."""
+    q = r * inverse_h
+    df = shape_df_flat(q) if flat else shape_df(q)
+    return sigma(dim) * df * inverse_power(inverse_h, dim)

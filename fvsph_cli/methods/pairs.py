@@ -19,12 +19,12 @@ from numba import njit, prange
 
 from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import (
-    h_powers,
-    kernel_dwdh_power,
+    dwdh_inverse,
+    dwdr_inverse,
+    inverse_powers,
     kernel_dwdr,
-    kernel_dwdr_power,
     kernel_w,
-    pair_dwdr,
+    pair_dwdr_inverse,
 )
 
 MEAN_H, MEAN_H_WEIGHTED, OWN_H = 0, 1, 2
@@ -59,30 +59,41 @@ def fill_value(n, arr, value):
 
 
 @njit(cache=True)
-def viscosity_pi(vr, r2, h_ij, c_ij, rho_ij, alpha, beta):
+def viscosity_pi(vr, h_ij, c_ij, inverse_gap, inverse_rho_ij, alpha, beta):
     """Monaghan (1992) artificial viscosity Pi_ij and mu_ij, for approaching pairs only
-    (computed for every pair and selected: no branch, see kernels.py)."""
-    mu = h_ij * vr / (r2 + 0.01 * h_ij * h_ij)
-    pi = (-alpha * c_ij * mu + beta * mu * mu) / rho_ij
+    (computed for every pair and selected: no branch, see kernels.py); inverse_gap =
+    1 / (r^2 + 0.01 h_ij^2), inverse_rho_ij = 1 / rho_ij (products, not divisions)."""
+    mu = h_ij * vr * inverse_gap
+    pi = (-alpha * c_ij * mu + beta * mu * mu) * inverse_rho_ij
     approaching = vr < 0.0
     return (pi if approaching else 0.0), (mu if approaching else 0.0)
 
 
+@njit(cache=True)
+def inverse_distance(r):
+    """1 / r; 1 for coincident particles, whose kernel gradient is 0 (dW/dr(0) = 0)."""
+    return 1.0 / r if r > 0.0 else 1.0
+
+
 @threaded_jit
 def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
-                    f_max, f_sparse, flat, h_power, pair_kernel, own_kernel):  # fmt: skip
+                    f_max, f_sparse, flat, inverse_h, inverse_h_power, pair_kernel,
+                    own_kernel):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
     f_i (eq. 15; where f_max > 0 and f_i would pass it or be negative, f_sparse) and the own-h
     continuity sum
     g_own_i = sum_j m_j v_ij . grad W(r_ij, h_i). `flat`: d0 with the force pass's
-    flattened gradient (solver.kernel_gradient), its energy partner. h_power: each
-    particle's h^(d+1) (`kernels.h_powers`). Each pair's dW/dr at h_ij (and, with grad_h, at
-    h_i) goes to pair_kernel[k] (own_kernel[k]) for the force pass: the same values, not
-    computed twice (the force pass took 1.46 times as long recomputing them)."""
+    flattened gradient (solver.kernel_gradient), its energy partner. inverse_h and
+    inverse_h_power: each particle's 1/h and 1/h^(d+1) (`kernels.inverse_powers`). Each
+    pair's (dW/dr) / r at h_ij (and, with grad_h, at h_i) goes to pair_kernel[k]
+    (own_kernel[k]) for the force pass: grad_i W = (x_i - x_j) times it, the same values,
+    not computed twice (the force pass took 1.46 times as long recomputing them)."""
     for i in prange(n_real):
         s_d0 = 0.0
-        hp_i = h_power[i]
-        s_dwdh = m[i] * kernel_dwdh_power(0.0, h[i], hp_i, dim)  # self term: dW(0, h)/dh != 0
+        inverse_h_i = inverse_h[i]
+        inverse_hp_i = inverse_h_power[i]
+        # self term: dW(0, h)/dh != 0
+        s_dwdh = m[i] * dwdh_inverse(0.0, inverse_h_i, inverse_hp_i, dim)
         s_own = 0.0
         for k in range(start[i], start[i + 1]):
             j = idx[k]
@@ -93,17 +104,16 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
                 r2 += dx * dx
                 vr += (v[i, a] - v[j, a]) * dx
             r = math.sqrt(r2)
-            rr = r if r > 0.0 else 1.0  # coincident particles: dW/dr(0) = 0, no gradient
-            h_ij = 0.5 * (h[i] + h[j])
-            # v_ij . grad_i W = (v_ij . r_ij / r) dW/dr
-            dwdr_ij = pair_dwdr(r, h_ij, dim, flat)
-            pair_kernel[k] = dwdr_ij
-            s_d0 += m[j] * vr * dwdr_ij / rr
+            inverse_r = inverse_distance(r)
+            # v_ij . grad_i W = (v_ij . r_ij) (dW/dr) / r
+            gradient_ij = pair_dwdr_inverse(r, 2.0 / (h[i] + h[j]), dim, flat) * inverse_r
+            pair_kernel[k] = gradient_ij
+            s_d0 += m[j] * vr * gradient_ij
             if grad_h:
-                dwdr_i = kernel_dwdr_power(r, h[i], hp_i, dim)
-                own_kernel[k] = dwdr_i
-                s_dwdh += m[j] * kernel_dwdh_power(r, h[i], hp_i, dim)
-                s_own += m[j] * vr * dwdr_i / rr
+                gradient_i = dwdr_inverse(r, inverse_h_i, inverse_hp_i, dim) * inverse_r
+                own_kernel[k] = gradient_i
+                s_dwdh += m[j] * dwdh_inverse(r, inverse_h_i, inverse_hp_i, dim)
+                s_own += m[j] * vr * gradient_i
         d0[i] = s_d0
         divv[i] = -s_d0 / rho[i]
         if grad_h:
@@ -147,7 +157,8 @@ def force_pass(
     flat,
     pressure_term,
     heat_coefficient,
-    h_power,
+    inverse_h,
+    inverse_h_power,
     pair_kernel,
     own_kernel,
 ):
@@ -158,10 +169,10 @@ def force_pass(
     its detonation energy, a metal's starts at 0), and conduction would carry an explosive's
     chemical energy into its neighbour before the burn arrives. `flat`: the pair gradient
     held at its steepest inside q < 2/3 (solver.kernel_gradient = "thomas_couchman"; MEAN_H
-    only, the continuity pass's d0 the same). pressure_term (p / rho^2), heat_coefficient
-    and h_power: each particle's, from `particle_terms` and `kernels.h_powers`, computed
-    once, not once per pair; pair_kernel and own_kernel: each pair's dW/dr at h_ij and h_i,
-    from the continuity pass (the same values)."""
+    only, the continuity pass's d0 the same). pressure_term (p / rho^2), heat_coefficient,
+    inverse_h and inverse_h_power: each particle's, from `particle_terms` and
+    `kernels.inverse_powers`, computed once, not once per pair; pair_kernel and own_kernel:
+    each pair's (dW/dr) / r at h_ij and h_i, from the continuity pass (the same values)."""
     for i in prange(n_real):
         P_i = pressure_term[i]
         q_i = heat_coefficient[i]
@@ -178,45 +189,40 @@ def force_pass(
             dx2 = x[i, 2] - x[j, 2]
             r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero
             vr = (v[i, 0] - v[j, 0]) * dx0 + (v[i, 1] - v[j, 1]) * dx1 + (v[i, 2] - v[j, 2]) * dx2
-            r = math.sqrt(r2)
-            rr = r if r > 0.0 else 1.0  # coincident particles: dW/dr(0) = 0, no gradient
             h_ij = 0.5 * (h[i] + h[j])
-            rho_ij = 0.5 * (rho[i] + rho[j])
-            dwdr_ij = pair_kernel[k]
+            inverse_gap = 1.0 / (r2 + 0.01 * h_ij * h_ij)
+            inverse_rho_ij = 2.0 / (rho[i] + rho[j])
+            gradient_ij = pair_kernel[k]  # (dW/dr) / r at h_ij
             P_j = pressure_term[j]
-            pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
+            pi_ij, mu = viscosity_pi(vr, h_ij, 0.5 * (cs[i] + cs[j]), inverse_gap,
+                                     inverse_rho_ij, alpha, beta)  # fmt: skip
             if switched:  # solver.viscosity.switch: Balsara's factor, the pair's mean
                 pi_ij *= 0.5 * (switch[i] + switch[j])
             mu_i = max(mu_i, abs(mu))
             if form == MEAN_H:
-                coef = m[j] * (P_i + P_j + pi_ij) * dwdr_ij / rr
+                coef = m[j] * (P_i + P_j + pi_ij) * gradient_ij
             elif form == MEAN_H_WEIGHTED:
-                coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * dwdr_ij / rr
+                coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * gradient_ij
             else:
-                coef = (
-                    m[j]
-                    * (
-                        f[i] * P_i * own_kernel[k]
-                        + f[j] * P_j * kernel_dwdr_power(r, h[j], h_power[j], dim)
-                        + pi_ij * dwdr_ij
-                    )
-                    / rr
+                r = math.sqrt(r2)
+                gradient_j = dwdr_inverse(r, inverse_h[j], inverse_h_power[j], dim)
+                coef = m[j] * (
+                    f[i] * P_i * own_kernel[k]
+                    + f[j] * P_j * gradient_j * inverse_distance(r)
+                    + pi_ij * gradient_ij
                 )
             ax -= coef * dx0
             ay -= coef * dx1
             az -= coef * dx2
-            visc_work += 0.5 * m[j] * pi_ij * vr * dwdr_ij / rr
+            visc_work += 0.5 * m[j] * pi_ij * vr * gradient_ij
             if material[j] != material[i]:
                 continue
             q_j = heat_coefficient[j]
+            # 2 * q_bar = q_i + q_j; r dW/dr = r^2 (dW/dr) / r
             heat += (
-                m[j]
-                * (q_i + q_j)
-                * (u[i] - u[j])
-                * r
-                * dwdr_ij
-                / (rho_ij * (r2 + 0.01 * h_ij * h_ij))
-            )  # 2 * q_bar = q_i + q_j
+                m[j] * (q_i + q_j) * (u[i] - u[j]) * r2 * gradient_ij * inverse_rho_ij
+                * inverse_gap
+            )  # fmt: skip
         acc[i, 0] = ax
         acc[i, 1] = ay
         acc[i, 2] = az
@@ -227,12 +233,12 @@ def force_pass(
 def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
     """The continuity pass over the extended arrays; divv (and f with grad_h) to the ghosts."""
     a = arrays  # "density" and "masses": rho and m, or 1 and the areas in curvilinear geometry
-    h_powers(a["h"].shape[0], dim, a["h"], a["h_power"])
+    inverse_powers(a["h"].shape[0], dim, a["h"], a["inverse_h"], a["inverse_h_power"])
     continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["density"], a["h"], a["masses"],
                     nbr[0], nbr[1], a["d0"], a["divv"], a["f"], a["g_own"],
                     a.get("f_max", 0.0), a.get("f_sparse", 0.0),
-                    a.get("flat_gradient", False), a["h_power"], a["pair_kernel"],
-                    a["own_kernel"])  # fmt: skip
+                    a.get("flat_gradient", False), a["inverse_h"], a["inverse_h_power"],
+                    a["pair_kernel"], a["own_kernel"])  # fmt: skip
     copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 
@@ -265,7 +271,8 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
                a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1], *coefficients,
                a["drho"], a["acc"], a["du"], a["mu_max"], *viscosity_switch(a),
                a.get("flat_gradient", False), a["pressure_term"], a["heat_coefficient"],
-               a["h_power"], a["pair_kernel"], a["own_kernel"])  # fmt: skip
+               a["inverse_h"], a["inverse_h_power"], a["pair_kernel"],
+               a["own_kernel"])  # fmt: skip
 
 
 @njit(cache=True)

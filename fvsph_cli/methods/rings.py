@@ -42,10 +42,11 @@ import math
 from numba import njit, prange
 
 from fvsph_cli.jit import threaded_jit
-from fvsph_cli.kernels import kernel_dwdr_power
+from fvsph_cli.kernels import dwdr_inverse
 from fvsph_cli.methods.pairs import (
     MEAN_H,
     copy_to_ghosts,
+    inverse_distance,
     particle_terms,
     viscosity_pi,
     viscosity_switch,
@@ -109,7 +110,8 @@ def ring_force_pass(
     switched,
     switch,
     heat_coefficient,
-    h_power,
+    inverse_h,
+    inverse_h_power,
     ring_power,
     pair_kernel,
     own_kernel,
@@ -119,9 +121,10 @@ def ring_force_pass(
     and artificial heat (within a material only: pairs.force_pass); the hoop terms are added
     after (`curvilinear_terms`).
     drho_energy: the area sums' rate (the meridian divergence, with f for OWN_H).
-    heat_coefficient, h_power and ring_power (r^k, signed): each particle's, computed once
-    (`pairs.particle_terms`, `kernels.h_powers`, `ring_powers`), not once per pair;
-    pair_kernel and own_kernel: each pair's dW/dr at h_ij and h_i from the continuity pass."""
+    heat_coefficient, inverse_h, inverse_h_power and ring_power (r^k, signed): each
+    particle's, computed once (`pairs.particle_terms`, `kernels.inverse_powers`,
+    `ring_powers`), not once per pair; pair_kernel and own_kernel: each pair's (dW/dr) / r at
+    h_ij and h_i from the continuity pass."""
     for i in prange(n_real):
         rk_i = ring_power[i]
         inv = 1.0 / (rk_i * rho[i])
@@ -140,25 +143,27 @@ def ring_force_pass(
             dx2 = x[i, 2] - x[j, 2]
             r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2
             vr = (v[i, 0] - v[j, 0]) * dx0 + (v[i, 1] - v[j, 1]) * dx1 + (v[i, 2] - v[j, 2]) * dx2
-            r = math.sqrt(r2)
-            rr = r if r > 0.0 else 1.0
             h_ij = 0.5 * (h[i] + h[j])
-            rho_ij = 0.5 * (rho[i] + rho[j])
-            dwdr_ij = pair_kernel[kk]
+            inverse_gap = 1.0 / (r2 + 0.01 * h_ij * h_ij)
+            inverse_rho_ij = 2.0 / (rho[i] + rho[j])
+            gradient_ij = pair_kernel[kk]  # (dW/dr) / r at h_ij
             rk_j = ring_power[j]  # < 0 on a ghost across the axis for k = 1
             weight = 0.5 * (abs(rk_i) + abs(rk_j)) / rk_i  # the pair's mean |r|^k over r_i^k
-            pi_ij, mu = viscosity_pi(vr, r2, h_ij, 0.5 * (cs[i] + cs[j]), rho_ij, alpha, beta)
+            pi_ij, mu = viscosity_pi(vr, h_ij, 0.5 * (cs[i] + cs[j]), inverse_gap,
+                                     inverse_rho_ij, alpha, beta)  # fmt: skip
             if switched:  # solver.viscosity.switch: Balsara's factor, the pair's mean
                 pi_ij *= 0.5 * (switch[i] + switch[j])
             mu_i = max(mu_i, abs(mu))
             if form == MEAN_H:
-                own = p[i] * rk_i * dwdr_ij
-                other = p[j] * rk_j * dwdr_ij
+                own = p[i] * rk_i * gradient_ij
+                other = p[j] * rk_j * gradient_ij
             else:
                 own = f[i] * p[i] * rk_i * own_kernel[kk]
-                other = f[j] * p[j] * rk_j * kernel_dwdr_power(r, h[j], h_power[j], dim)
-            visc = weight * rho[j] * pi_ij * dwdr_ij
-            coef = area[j] * ((own + other) * inv + visc) / rr
+                r = math.sqrt(r2)
+                gradient_j = dwdr_inverse(r, inverse_h[j], inverse_h_power[j], dim)
+                other = f[j] * p[j] * rk_j * gradient_j * inverse_distance(r)
+            visc = weight * rho[j] * pi_ij * gradient_ij
+            coef = area[j] * ((own + other) * inv + visc)
             ax -= coef * dx0
             ay -= coef * dx1
             az -= coef * dx2
@@ -167,14 +172,15 @@ def ring_force_pass(
                 # energy by twice a_j (-other v_i - own v_g) . x_ig / (r r_i^k rho_i) per unit
                 # mass of i (the same from either side): each takes half back
                 vi_dx = v[i, 0] * dx0 + v[i, 1] * dx1 + v[i, 2] * dx2
-                axis_work -= area[j] * inv * (-other * vi_dx - own * (vi_dx - vr)) / rr
-            visc_work += 0.5 * area[j] * visc * vr / rr
+                axis_work -= area[j] * inv * (-other * vi_dx - own * (vi_dx - vr))
+            visc_work += 0.5 * area[j] * visc * vr
             if material[j] != material[i]:
                 continue
             q_j = heat_coefficient[j]
+            # r dW/dr = r^2 (dW/dr) / r
             heat += (
-                area[j] * rho[j] * weight * (q_i + q_j) * (u[i] - u[j]) * r * dwdr_ij
-                / (rho_ij * (r2 + 0.01 * h_ij * h_ij))
+                area[j] * rho[j] * weight * (q_i + q_j) * (u[i] - u[j]) * r2 * gradient_ij
+                * inverse_rho_ij * inverse_gap
             )  # fmt: skip
         acc[i, 0] = ax
         acc[i, 1] = ay
@@ -210,8 +216,9 @@ def forces(form: int, curvature: int, dim: int, n_real: int, arrays: dict, nbr, 
                     a["area"], a["p"], a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1],
                     *coefficients,
                     a["drho"], a["acc"], a["du"], a["mu_max"],
-                    *viscosity_switch(a), a["heat_coefficient"], a["h_power"],
-                    a["ring_power"], a["pair_kernel"], a["own_kernel"])  # fmt: skip
+                    *viscosity_switch(a), a["heat_coefficient"], a["inverse_h"],
+                    a["inverse_h_power"], a["ring_power"], a["pair_kernel"],
+                    a["own_kernel"])  # fmt: skip
 
 
 @njit(cache=True)

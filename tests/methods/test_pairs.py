@@ -24,7 +24,8 @@ def _f_of_two(f_sparse: float, far: float) -> np.ndarray:
     start, idx = np.array([0, 1, 2]), np.array([1, 0])
     d0, divv, f, g_own = np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2)
     continuity_pass(True, 2, 2, x, v, unit, h, area, start, idx, d0, divv, f, g_own,
-                    RING_F_MAX, f_sparse, False, h**3, np.zeros(2), np.zeros(2))  # fmt: skip
+                    RING_F_MAX, f_sparse, False, 1.0 / h, 1.0 / h**3, np.zeros(2),
+                    np.zeros(2))  # fmt: skip
     return f
 
 
