@@ -123,8 +123,9 @@ def build_tree(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax):
 def _box_distance2(q0, q1, q2, node, node_lo, node_hi):
     d2 = 0.0
     q = (q0, q1, q2)
+    unsigned = np.uint64(node)  # no wraparound check per access (methods/pairs.py)
     for a in range(3):
-        gap = max(node_lo[node, a] - q[a], q[a] - node_hi[node, a], 0.0)
+        gap = max(node_lo[unsigned, a] - q[a], q[a] - node_hi[unsigned, a], 0.0)
         d2 += gap * gap
     return d2
 
@@ -138,7 +139,7 @@ def _query(q0, q1, q2, h_q, skip, code_base, xs, hs, n, n_leaves, node_lo, node_
     the leaves are visited in increasing particle order."""
     node = 1
     while True:
-        reach = SUPPORT * max(h_q, node_hmax[node])
+        reach = SUPPORT * max(h_q, node_hmax[np.uint64(node)])
         if _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
             if node < n_leaves:
                 node = 2 * node
@@ -191,8 +192,9 @@ def _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi):
     d2 = 0.0
     lo = (lo0, lo1, lo2)
     hi = (hi0, hi1, hi2)
+    unsigned = np.uint64(node)  # no wraparound check per access (methods/pairs.py)
     for a in range(3):
-        gap = max(node_lo[node, a] - hi[a], lo[a] - node_hi[node, a], 0.0)
+        gap = max(node_lo[unsigned, a] - hi[a], lo[a] - node_hi[unsigned, a], 0.0)
         d2 += gap * gap
     return d2
 
@@ -248,16 +250,17 @@ def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
             first = (node - n_leaves) * LEAF_SIZE
             if first + LEAF_SIZE <= lowest:
                 continue
-            reach = SUPPORT * max(h_q, node_hmax[node])
+            reach = SUPPORT * max(h_q, node_hmax[np.uint64(node)])
             if not _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
                 continue
             for j in range(max(first, lowest), min(first + LEAF_SIZE, n)):
                 if j == skip:
                     continue
-                d0 = q0 - xs[j, 0]
-                d1 = q1 - xs[j, 1]
-                d2 = q2 - xs[j, 2]
-                rad = SUPPORT * max(h_q, hs[j])
+                unsigned = np.uint64(j)  # no wraparound check per access (methods/pairs.py)
+                d0 = q0 - xs[unsigned, 0]
+                d1 = q1 - xs[unsigned, 1]
+                d2 = q2 - xs[unsigned, 2]
+                rad = SUPPORT * max(h_q, hs[unsigned])
                 # branch-free: write j, keep it by advancing c (the test is unpredictable)
                 if c < cap:
                     scratch[i - row0, c] = code_base + j
@@ -289,7 +292,7 @@ def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, n
         down += 1
     lowest = first_i + 1 if upper and t == 0 else 0
     while True:
-        reach = SUPPORT * max(h_group, node_hmax[node])
+        reach = SUPPORT * max(h_group, node_hmax[np.uint64(node)])
         past = (((node + 1) << down) - n_leaves) * LEAF_SIZE > lowest
         gap2 = _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi)
         if past and gap2 < reach * reach:

@@ -39,6 +39,7 @@ not derived here.
 
 import math
 
+import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.jit import threaded_jit
@@ -136,8 +137,8 @@ def ring_force_pass(
         heat = 0.0
         axis_work = 0.0
         mu_i = 0.0
-        for kk in range(start[i], start[i + 1]):
-            j = idx[kk]
+        for kk in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: pairs.py
+            j = np.uint64(idx[kk])
             dx0 = x[i, 0] - x[j, 0]
             dx1 = x[i, 1] - x[j, 1]
             dx2 = x[i, 2] - x[j, 2]
