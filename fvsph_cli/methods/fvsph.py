@@ -10,6 +10,7 @@ Two forms (``solver.fvsph.form``):
 h follows rho by eq. 14, dh/dt = -h/(d rho) drho/dt (solver/evaluate.py).
 """
 
+import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.case.keys import FLOAT, INT, STR, Key, Table
@@ -71,8 +72,8 @@ def _coupled_sweep(dim, n_real, x, rho, h, m, start, idx, d0, hdot, d_new):
         a_i = -h[i] / (dim * rho[i])
         own = m[i] * kernel_dwdh(0.0, h[i], dim)  # self pair: h_ii = h_i
         others = 0.0
-        for k in range(start[i], start[i + 1]):
-            j = idx[k]
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: pairs.py
+            j = np.uint64(idx[k])
             w_h = m[j] * 0.5 * kernel_dwdh(pair_distance(x, i, j, dim), 0.5 * (h[i] + h[j]), dim)
             own += w_h
             others += w_h * hdot[j]

@@ -91,8 +91,8 @@ def gradient_pass(dim, n_real, x, v, rho, h, m, p, start, idx, grad_p, grad_v):
             grad_p[i, b] = 0.0
         for c in range(9):
             grad_v[i, c] = 0.0
-        for k in range(start[i], start[i + 1]):
-            j = idx[k]
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: pairs.py
+            j = np.uint64(idx[k])
             r = pair_distance(x, i, j, dim)
             if r == 0.0:
                 continue
@@ -116,8 +116,8 @@ def riemann_pass(
         s_u = 0.0
         z_i = rho[i] * cs[i]
         approach = 0.0
-        for k in range(start[i], start[i + 1]):
-            j = idx[k]
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: pairs.py
+            j = np.uint64(idx[k])
             e0 = x[j, 0] - x[i, 0]
             e1 = x[j, 1] - x[i, 1]
             e2 = x[j, 2] - x[i, 2]

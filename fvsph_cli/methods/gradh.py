@@ -15,6 +15,7 @@ integrated: the leapfrog's second kick leaves them as the evaluation summed them
 
 import math
 
+import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.case.keys import FLOAT, INT, Key, Table
@@ -55,8 +56,8 @@ def _density_sum(i, hi, dim, x, m, start, idx):
     """(sum_j m_j W(r_ij, hi), sum_j m_j dW/dh(r_ij, hi)) with the self term."""
     s = m[i] * kernel_w(0.0, hi, dim)
     ds = m[i] * kernel_dwdh(0.0, hi, dim)
-    for k in range(start[i], start[i + 1]):
-        j = idx[k]
+    for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: pairs.py
+        j = np.uint64(idx[k])
         r = pair_distance(x, i, j, dim)
         s += m[j] * kernel_w(r, hi, dim)
         ds += m[j] * kernel_dwdh(r, hi, dim)

@@ -102,7 +102,7 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
         s_own = 0.0
         x0, x1, x2 = x[i, 0], x[i, 1], x[i, 2]
         v0, v1, v2 = v[i, 0], v[i, 1], v[i, 2]
-        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: below
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: the note above
             j = np.uint64(idx[k])
             dx0 = x0 - x[j, 0]
             dx1 = x1 - x[j, 1]
@@ -190,7 +190,7 @@ def force_pass(
         visc_work = 0.0
         heat = 0.0
         mu_i = 0.0
-        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: below
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: the note above
             j = np.uint64(idx[k])
             dx0 = x0 - x[j, 0]
             dx1 = x1 - x[j, 1]
@@ -359,8 +359,8 @@ def normalised_divergence_pass(dim, n_real, x, v, rho, h, m, start, idx, divv, s
                 M[c, d] = 0.0
                 G[c, d] = 0.0
         s = m[i] / rho[i] * kernel_w(0.0, h[i], dim)
-        for k in range(start[i], start[i + 1]):
-            j = idx[k]
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: the note above
+            j = np.uint64(idx[k])
             r = pair_distance(x, i, j, dim)
             if r == 0.0:
                 continue
@@ -425,8 +425,8 @@ def summed_density_pass(dim, n_real, x, h, rho, weight, material, start, idx, ra
         c0 = 0.0
         c1 = 0.0
         c2 = 0.0
-        for k in range(start[i], start[i + 1]):
-            j = idx[k]
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: the note above
+            j = np.uint64(idx[k])
             if material[j] != material[i]:
                 continue  # a denser material next to it is no deficit of its own
             r = pair_distance(x, i, j, dim)

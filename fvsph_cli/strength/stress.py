@@ -24,6 +24,7 @@ radial return then only turns elastic shear energy into heat. R_i: the artificia
 
 import math
 
+import numpy as np
 from numba import njit, prange
 
 from fvsph_cli.jit import threaded_jit
@@ -155,8 +156,8 @@ def stress_pass(dim, n_real, x, v, rho, h, m, S, R, spacing, material, table, st
         ay = 0.0
         az = 0.0
         work = 0.0
-        for k in range(start[i], start[i + 1]):
-            j = idx[k]
+        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: pairs.py
+            j = np.uint64(idx[k])
             d0 = x[i, 0] - x[j, 0]
             d1 = x[i, 1] - x[j, 1]
             d2 = x[i, 2] - x[j, 2]
