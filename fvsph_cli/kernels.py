@@ -62,8 +62,7 @@ def kernel_dwdr(r: float, h: float, dim: int) -> float:
 
 @njit(cache=True)
 def kernel_dwdr_power(r: float, h: float, h_power: float, dim: int) -> float:
-    """dW/dr with h^(d+1) given (`h_powers`: once per particle, not per pair), bit for bit
-    `kernel_dwdr`."""
+    """dW/dr with h^(d+1) given, bit for bit `kernel_dwdr`."""
     return sigma(dim) * shape_df(r / h) / h_power
 
 
@@ -78,13 +77,6 @@ def kernel_dwdh_power(r: float, h: float, h_power: float, dim: int) -> float:
     """dW/dh with h^(d+1) given, bit for bit `kernel_dwdh`."""
     q = r / h
     return -sigma(dim) * (dim * shape_f(q) + q * shape_df(q)) / h_power
-
-
-@njit(cache=True)
-def h_powers(n: int, dim: int, h, out) -> None:
-    """out_i = h_i^(d+1), the power every kernel derivative divides by."""
-    for i in range(n):
-        out[i] = h[i] ** (dim + 1)
 
 
 FLAT_BELOW = 2.0 / 3.0  # q of the spline's steepest slope, f'(2/3) = -1

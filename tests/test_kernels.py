@@ -70,3 +70,35 @@ def test_the_flat_gradient_is_the_splines_outside_two_thirds_and_steepest_inside
     for q in (0.0, 0.1, 0.4, 0.66):
         assert pair_dwdr(q * h, h, dim, True) == pytest.approx(steepest, rel=1e-12)
         assert abs(kernel_dwdr(q * h, h, dim)) < abs(steepest)  # the spline's fades
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("flat", [False, True])
+def test_the_reciprocal_forms_are_the_quotient_forms_to_round_off(dim, flat):
+    """The pair loops' kernels from 1/h and 1/h^(d+1) (products) are the quotient forms'
+    to a few ulps, and zero beyond the support, for h over five decades (at q = 2 itself
+    r (1/h) may round below 2: a value of 1e-28 of the derivatives' scale there)."""
+    from fvsph_cli.kernels import (
+        dwdh_inverse,
+        dwdr_inverse,
+        inverse_power,
+        pair_dwdr,
+        pair_dwdr_inverse,
+    )
+
+    for h in (3e-4, 0.013, 7.0):
+        inverse = 1.0 / h
+        assert inverse_power(inverse, dim) == pytest.approx(h ** -(dim + 1), rel=4e-16)
+        hp = inverse_power(inverse, dim)
+        for q in np.linspace(0.0, 2.5, 101):
+            r = q * h
+            pairs = (
+                (dwdr_inverse(r, inverse, hp, dim), kernel_dwdr(r, h, dim)),
+                (dwdh_inverse(r, inverse, hp, dim), kernel_dwdh(r, h, dim)),
+                (pair_dwdr_inverse(r, inverse, dim, flat), pair_dwdr(r, h, dim, flat)),
+            )
+            for got, want in pairs:
+                scale = abs(kernel_dwdh(0.0, h, dim))  # the derivatives' magnitude
+                assert abs(got - want) <= 1e-14 * scale, (h, q)
+                if q > 2.0:
+                    assert got == 0.0
