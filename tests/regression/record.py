@@ -7,8 +7,11 @@ snapshots.
 arrays in `reduced.npz`, SHA-256 digests and per-field sums in `full.json`. The nine cases
 shipped before the architecture redesign (issue 12) were recorded at commit 138837f, the last
 one before it; a case added since is recorded when it is added (`--only`, which merges), and
-says so in `REDUCED`. The tests check that the code gives the same final snapshots, bit for
-bit (or, where the order of a sum had to change, to 1e-12 of each field's largest magnitude).
+says so in `REDUCED`. The whole matrix, reduced and full, was recorded again at commit 5b57ee3
+(issue 18: the pair passes multiply by reciprocals, which moves results by round-off; every
+run kept its status and step count, docs/performance.md). The tests check that the code gives
+the same final snapshots, bit for bit (or, where the order of a sum had to change, to 1e-12 of
+each field's largest magnitude).
 
 Re-record only when a change is meant to move results, and say so in the commit message.
 """
