@@ -47,7 +47,7 @@ reproduce:  ## re-run 5 random rows of each docs/data sweep table, check outcome
 	$(PY) docs/scripts/reproduce.py docs/data/stability.csv docs/data/speed_accuracy.csv \
 		docs/data/speed_accuracy_sod.csv --sample 5 --seed $(or $(SEED),0)
 
-validation:  ## regenerate docs/data and docs/figures of the validation docs (10 minutes on the 2026-12-15 Xeon, 38 on the 2026-12-24 EPYC)
+validation:  ## regenerate docs/data and docs/figures of the validation docs (10 minutes on the 2026-12-15 Xeon, 27-38 on the 2026-12-24 EPYC)
 	$(PY) docs/scripts/validate_slab.py --long
 	$(PY) docs/scripts/shaped_charge.py
 	$(PY) docs/scripts/sedov.py
