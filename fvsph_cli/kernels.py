@@ -57,26 +57,14 @@ def kernel_w(r: float, h: float, dim: int) -> float:
 @njit(cache=True)
 def kernel_dwdr(r: float, h: float, dim: int) -> float:
     """dW/dr; the gradient is grad_i W_ij = (r_ij / r) dW/dr."""
-    return kernel_dwdr_power(r, h, h ** (dim + 1), dim)
-
-
-@njit(cache=True)
-def kernel_dwdr_power(r: float, h: float, h_power: float, dim: int) -> float:
-    """dW/dr with h^(d+1) given, bit for bit `kernel_dwdr`."""
-    return sigma(dim) * shape_df(r / h) / h_power
+    return sigma(dim) * shape_df(r / h) / h ** (dim + 1)
 
 
 @njit(cache=True)
 def kernel_dwdh(r: float, h: float, dim: int) -> float:
     """dW/dh = -sigma_d h^-(d+1) [d f(q) + q f'(q)]; non-zero at r = 0 (the self term)."""
-    return kernel_dwdh_power(r, h, h ** (dim + 1), dim)
-
-
-@njit(cache=True)
-def kernel_dwdh_power(r: float, h: float, h_power: float, dim: int) -> float:
-    """dW/dh with h^(d+1) given, bit for bit `kernel_dwdh`."""
     q = r / h
-    return -sigma(dim) * (dim * shape_f(q) + q * shape_df(q)) / h_power
+    return -sigma(dim) * (dim * shape_f(q) + q * shape_df(q)) / h ** (dim + 1)
 
 
 FLAT_BELOW = 2.0 / 3.0  # q of the spline's steepest slope, f'(2/3) = -1

@@ -139,7 +139,7 @@ def _query(q0, q1, q2, h_q, skip, code_base, xs, hs, n, n_leaves, node_lo, node_
     the leaves are visited in increasing particle order."""
     node = 1
     while True:
-        reach = SUPPORT * max(h_q, node_hmax[np.uint64(node)])
+        reach = SUPPORT * max(h_q, node_hmax[node])
         if _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
             if node < n_leaves:
                 node = 2 * node
