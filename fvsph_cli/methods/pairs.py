@@ -21,6 +21,7 @@ from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import (
     dwdh_inverse,
     dwdr_inverse,
+    inverse_power,
     inverse_powers,
     kernel_dwdr,
     kernel_w,
@@ -80,10 +81,111 @@ def inverse_distance(r):
     return 1.0 / r if r > 0.0 else 1.0
 
 
+# The pair loops run in three steps over each chunk of a row (PAIR_CHUNK pairs): the
+# partners' values gathered into a buffer, the pair terms computed over it, then summed in
+# list order. The middle loop has no indirect load and no sum, so LLVM vectorises it (4 pairs
+# at a time with AVX2), given two things: no branch, and Numba's default error model checks
+# every float division for a zero divisor, so the term functions use error_model="numpy"
+# (their divisors, h_i + h_j, rho_i + rho_j, r^2 + 0.01 h^2 and r > 0, are never zero); and
+# few overlap checks: the buffer's rows lie at constant offsets (a flat array), so that LLVM
+# checks it against each other array once, not row by row ("too many memory checks" kept the
+# force pass scalar with 2D buffers). Each lane does the scalar loop's operations in its
+# order and the sums run in list order: the same bits (the regression matrix). On one thread
+# at the quarter charge's end, the continuity pass took 12 ms against 21, the force pass
+# (OWN_H) 14 against 24.
+PAIR_CHUNK = 64
+PASS_BLOCK = 64  # particles per parallel task (one set of buffers each)
+# The partners' values are read from one row per particle (`partners`, 16 columns, filled
+# once per evaluation): the gather then touches 2 cache lines per pair, not 15 (one per
+# array); the force pass, bound by its gather, took 0.8 times as long with it.
+PX0, PX1, PX2, PV0, PV1, PV2, PH, PM = range(8)  # x, v, h, m (the continuity pass's m)
+PRHO, PCS, PFP, PHEAT, PU, PINVH, PMAT, PSWITCH = range(8, 16)  # f p/rho^2 (p/rho^2: MEAN_H)
+PARTNER_COLUMNS = 16
+# rows of the gathered buffer, PAIR_CHUNK values each: j's values for the pairs of a chunk
+DX0, DX1, DX2, DV0, DV1, DV2 = (row * PAIR_CHUNK for row in range(6))  # x_i - x_j, v_i - v_j
+H_J, M_J, RHO_J, CS_J, FP_J, SWITCH_J = (row * PAIR_CHUNK for row in range(6, 12))
+HEAT_J, U_J, INV_H_J, SAME = (row * PAIR_CHUNK for row in range(12, 16))
+GATHERED = 16  # rows: the continuity pass gathers the first 8 (to M_J)
+# rows of the terms buffer: the continuity pass's three sums, the force pass's six
+D0_TERM, DWDH_TERM, OWN_TERM = (row * PAIR_CHUNK for row in range(3))
+AX_TERM, AY_TERM, AZ_TERM, VISC_TERM, HEAT_TERM, MU_TERM = (row * PAIR_CHUNK for row in range(6))
+
+
+@njit(cache=True)
+def fill_geometry(n_all, x, v, h, m, partners):
+    """The partner rows' x, v, h and m (the continuity pass's masses), reals and ghosts."""
+    for i in range(n_all):
+        partners[i, PX0] = x[i, 0]
+        partners[i, PX1] = x[i, 1]
+        partners[i, PX2] = x[i, 2]
+        partners[i, PV0] = v[i, 0]
+        partners[i, PV1] = v[i, 1]
+        partners[i, PV2] = v[i, 2]
+        partners[i, PH] = h[i]
+        partners[i, PM] = m[i]
+
+
+@njit(cache=True)
+def fill_partners(n_all, form, switched, x, v, h, m, rho, cs, f, pressure_term,
+                  heat_coefficient, u, inverse_h, material, switch, partners):  # fmt: skip
+    """Every column of the partner rows for the force pass: f p/rho^2 (MEAN_H: p/rho^2; the
+    product a pair made), the switch factor (1 without the switch) and the material."""
+    fill_geometry(n_all, x, v, h, m, partners)
+    for i in range(n_all):
+        partners[i, PRHO] = rho[i]
+        partners[i, PCS] = cs[i]
+        partners[i, PFP] = pressure_term[i] if form == MEAN_H else f[i] * pressure_term[i]
+        partners[i, PHEAT] = heat_coefficient[i]
+        partners[i, PU] = u[i]
+        partners[i, PINVH] = inverse_h[i]
+        partners[i, PMAT] = material[i]
+        partners[i, PSWITCH] = switch[i] if switched else 1.0
+
+
+@njit(cache=True)
+def _gather_geometry(x0, x1, x2, v0, v1, v2, partners, idx, k0, n, work):
+    """x_i - x_j, v_i - v_j, h_j and m_j of the n pairs from k0."""
+    for c in range(n):
+        j = np.uint64(idx[k0 + np.uint64(c)])  # unsigned: the note above
+        work[DX0 + c] = x0 - partners[j, PX0]
+        work[DX1 + c] = x1 - partners[j, PX1]
+        work[DX2 + c] = x2 - partners[j, PX2]
+        work[DV0 + c] = v0 - partners[j, PV0]
+        work[DV1 + c] = v1 - partners[j, PV1]
+        work[DV2 + c] = v2 - partners[j, PV2]
+        work[H_J + c] = partners[j, PH]
+        work[M_J + c] = partners[j, PM]
+
+
+@njit(cache=True, error_model="numpy")
+def _continuity_terms(n, dim, flat, grad_h, h_i, inverse_h_i, inverse_hp_i, work, terms,
+                      pair_kernel, own_kernel):  # fmt: skip
+    """Each pair's (dW/dr) / r at h_ij (pair_kernel) and with grad_h at h_i (own_kernel), and
+    the terms of the sums: m_j v_ij . grad W, m_j dW/dh(h_i), m_j v_ij . grad W(h_i)."""
+    for c in range(n):
+        dx0 = work[DX0 + c]
+        dx1 = work[DX1 + c]
+        dx2 = work[DX2 + c]
+        r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero: the same bits
+        vr = work[DV0 + c] * dx0 + work[DV1 + c] * dx1 + work[DV2 + c] * dx2
+        r = math.sqrt(r2)
+        inverse_r = inverse_distance(r)
+        # v_ij . grad_i W = (v_ij . r_ij) (dW/dr) / r
+        gradient_ij = pair_dwdr_inverse(r, 2.0 / (h_i + work[H_J + c]), dim, flat) * inverse_r
+        pair_kernel[c] = gradient_ij
+        m_j = work[M_J + c]
+        terms[D0_TERM + c] = m_j * vr * gradient_ij
+        if grad_h:
+            gradient_i = dwdr_inverse(r, inverse_h_i, inverse_hp_i, dim) * inverse_r
+            own_kernel[c] = gradient_i
+            terms[DWDH_TERM + c] = m_j * dwdh_inverse(r, inverse_h_i, inverse_hp_i, dim)
+            terms[OWN_TERM + c] = m_j * vr * gradient_i
+
+
 @threaded_jit
 def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
                     f_max, f_sparse, flat, inverse_h, inverse_h_power, pair_kernel,
-                    own_kernel):  # fmt: skip
+                    own_kernel, partners):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
     f_i (eq. 15; where f_max > 0 and f_i would pass it or be negative, f_sparse) and the own-h
     continuity sum
@@ -92,44 +194,141 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
     inverse_h_power: each particle's 1/h and 1/h^(d+1) (`kernels.inverse_powers`). Each
     pair's (dW/dr) / r at h_ij (and, with grad_h, at h_i) goes to pair_kernel[k]
     (own_kernel[k]) for the force pass: grad_i W = (x_i - x_j) times it, the same values,
-    not computed twice (the force pass took 1.46 times as long recomputing them)."""
-    for i in prange(n_real):
-        s_d0 = 0.0
-        inverse_h_i = inverse_h[i]
-        inverse_hp_i = inverse_h_power[i]
-        # self term: dW(0, h)/dh != 0
-        s_dwdh = m[i] * dwdh_inverse(0.0, inverse_h_i, inverse_hp_i, dim)
-        s_own = 0.0
-        x0, x1, x2 = x[i, 0], x[i, 1], x[i, 2]
-        v0, v1, v2 = v[i, 0], v[i, 1], v[i, 2]
-        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: the note above
-            j = np.uint64(idx[k])
-            dx0 = x0 - x[j, 0]
-            dx1 = x1 - x[j, 1]
-            dx2 = x2 - x[j, 2]
-            r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero: the same bits
-            vr = (v0 - v[j, 0]) * dx0 + (v1 - v[j, 1]) * dx1 + (v2 - v[j, 2]) * dx2
-            r = math.sqrt(r2)
-            inverse_r = inverse_distance(r)
-            # v_ij . grad_i W = (v_ij . r_ij) (dW/dr) / r
-            gradient_ij = pair_dwdr_inverse(r, 2.0 / (h[i] + h[j]), dim, flat) * inverse_r
-            pair_kernel[k] = gradient_ij
-            s_d0 += m[j] * vr * gradient_ij
+    not computed twice (the force pass took 1.46 times as long recomputing them). Each row in
+    chunks: gathered (from `partners`: `fill_geometry`), computed (vectorised), summed in list
+    order (the note above)."""
+    n_blocks = (n_real + PASS_BLOCK - 1) // PASS_BLOCK
+    for block in prange(n_blocks):
+        work = np.empty(GATHERED * PAIR_CHUNK)
+        terms = np.empty(3 * PAIR_CHUNK)
+        for i in range(block * PASS_BLOCK, min((block + 1) * PASS_BLOCK, n_real)):
+            s_d0 = 0.0
+            inverse_h_i = inverse_h[i]
+            inverse_hp_i = inverse_h_power[i]
+            # self term: dW(0, h)/dh != 0
+            s_dwdh = m[i] * dwdh_inverse(0.0, inverse_h_i, inverse_hp_i, dim)
+            s_own = 0.0
+            x0, x1, x2 = x[i, 0], x[i, 1], x[i, 2]
+            v0, v1, v2 = v[i, 0], v[i, 1], v[i, 2]
+            k0 = np.uint64(start[i])  # unsigned: the note above
+            k_end = np.uint64(start[i + 1])
+            while k0 < k_end:
+                k1 = min(k0 + np.uint64(PAIR_CHUNK), k_end)
+                n = np.int64(k1 - k0)
+                _gather_geometry(x0, x1, x2, v0, v1, v2, partners, idx, k0, n, work)
+                _continuity_terms(n, dim, flat, grad_h, h[i], inverse_h_i, inverse_hp_i, work,
+                                  terms, pair_kernel[k0:k1], own_kernel[k0:k1])  # fmt: skip
+                for c in range(n):  # in list order: the bits of the loop over pairs
+                    s_d0 += terms[D0_TERM + c]
+                if grad_h:
+                    for c in range(n):
+                        s_dwdh += terms[DWDH_TERM + c]
+                        s_own += terms[OWN_TERM + c]
+                k0 = k1
+            d0[i] = s_d0
+            divv[i] = -s_d0 / rho[i]
             if grad_h:
-                gradient_i = dwdr_inverse(r, inverse_h_i, inverse_hp_i, dim) * inverse_r
-                own_kernel[k] = gradient_i
-                s_dwdh += m[j] * dwdh_inverse(r, inverse_h_i, inverse_hp_i, dim)
-                s_own += m[j] * vr * gradient_i
-        d0[i] = s_d0
-        divv[i] = -s_d0 / rho[i]
-        if grad_h:
-            denominator = 1.0 + h[i] * s_dwdh / (dim * rho[i])  # seed eq. 15: f = 1 / it
-            if f_max > 0.0 and denominator * f_max < 1.0:
-                # below 1 / f_max, or past the pole to negative: too sparse a sum for it
-                f[i] = f_sparse
-            else:
-                f[i] = 1.0 / denominator
-            g_own[i] = s_own
+                denominator = 1.0 + h[i] * s_dwdh / (dim * rho[i])  # seed eq. 15: f = 1 / it
+                if f_max > 0.0 and denominator * f_max < 1.0:
+                    # below 1 / f_max, or past the pole to negative: too sparse a sum for it
+                    f[i] = f_sparse
+                else:
+                    f[i] = 1.0 / denominator
+                g_own[i] = s_own
+
+
+@njit(cache=True)
+def _gather_force(x0, x1, x2, v0, v1, v2, material_i, partners, idx, k0, n, work):
+    """The force pass's rows of the n pairs from k0, from the partner rows: the geometry,
+    then j's rho, c, f p/rho^2, switch factor, heat coefficient, u, 1/h and whether i and j
+    are of one material (1 or 0)."""
+    for c in range(n):
+        j = np.uint64(idx[k0 + np.uint64(c)])  # unsigned: the note above
+        work[DX0 + c] = x0 - partners[j, PX0]
+        work[DX1 + c] = x1 - partners[j, PX1]
+        work[DX2 + c] = x2 - partners[j, PX2]
+        work[DV0 + c] = v0 - partners[j, PV0]
+        work[DV1 + c] = v1 - partners[j, PV1]
+        work[DV2 + c] = v2 - partners[j, PV2]
+        work[H_J + c] = partners[j, PH]
+        work[M_J + c] = partners[j, PM]
+        work[RHO_J + c] = partners[j, PRHO]
+        work[CS_J + c] = partners[j, PCS]
+        work[FP_J + c] = partners[j, PFP]
+        work[SWITCH_J + c] = partners[j, PSWITCH]
+        work[HEAT_J + c] = partners[j, PHEAT]
+        work[U_J + c] = partners[j, PU]
+        work[INV_H_J + c] = partners[j, PINVH]
+        work[SAME + c] = 1.0 if partners[j, PMAT] == material_i else 0.0
+
+
+@njit(cache=True)
+def _pair_viscosity(c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel):
+    """The pair's r^2, v_ij . r_ij, 1 / (r^2 + 0.01 h_ij^2), 1 / rho_ij, (dW/dr) / r at h_ij,
+    Pi_ij (times the pair's mean switch factor, 1 without the switch: the same bits) and
+    mu_ij."""
+    dx0 = work[DX0 + c]
+    dx1 = work[DX1 + c]
+    dx2 = work[DX2 + c]
+    r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero
+    vr = work[DV0 + c] * dx0 + work[DV1 + c] * dx1 + work[DV2 + c] * dx2
+    h_ij = 0.5 * (h_i + work[H_J + c])
+    inverse_gap = 1.0 / (r2 + 0.01 * h_ij * h_ij)
+    inverse_rho_ij = 2.0 / (rho_i + work[RHO_J + c])
+    gradient_ij = pair_kernel[c]  # (dW/dr) / r at h_ij
+    pi_ij, mu = viscosity_pi(vr, h_ij, 0.5 * (cs_i + work[CS_J + c]), inverse_gap,
+                             inverse_rho_ij, alpha, beta)  # fmt: skip
+    pi_ij *= 0.5 * (switch_i + work[SWITCH_J + c])  # solver.viscosity.switch: Balsara's
+    return r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu
+
+
+@njit(cache=True)
+def _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij, gradient_ij,
+                       pi_ij, mu, q_i, u_i):  # fmt: skip
+    """The pair's acceleration terms, viscous work, heat (kept within a material only, when
+    summed) and |mu|."""
+    m_j = work[M_J + c]
+    terms[AX_TERM + c] = coef * work[DX0 + c]
+    terms[AY_TERM + c] = coef * work[DX1 + c]
+    terms[AZ_TERM + c] = coef * work[DX2 + c]
+    terms[VISC_TERM + c] = 0.5 * m_j * pi_ij * vr * gradient_ij
+    # 2 * q_bar = q_i + q_j; r dW/dr = r^2 (dW/dr) / r
+    terms[HEAT_TERM + c] = (
+        m_j * (q_i + work[HEAT_J + c]) * (u_i - work[U_J + c]) * r2 * gradient_ij
+        * inverse_rho_ij * inverse_gap
+    )  # fmt: skip
+    terms[MU_TERM + c] = abs(mu)
+
+
+@njit(cache=True, error_model="numpy")
+def _force_terms(n, form, dim, alpha, beta, h_i, rho_i, cs_i, P_i, switch_i, f_i, q_i, u_i,
+                 work, terms, pair_kernel, own_kernel):  # fmt: skip
+    """Each pair's terms of the force pass's sums. A loop per pressure form, neither with a
+    branch (MEAN_H is MEAN_H_WEIGHTED with f = 1: the same bits, as is the switch factor 1)."""
+    if form == OWN_H:
+        for c in range(n):
+            r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = _pair_viscosity(
+                c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel
+            )
+            r = math.sqrt(r2)
+            inverse_h_j = work[INV_H_J + c]  # 1/h_j^(d+1) as `kernels.inverse_powers` makes it
+            gradient_j = dwdr_inverse(r, inverse_h_j, inverse_power(inverse_h_j, dim), dim)
+            coef = work[M_J + c] * (
+                f_i * P_i * own_kernel[c]
+                + work[FP_J + c] * gradient_j * inverse_distance(r)
+                + pi_ij * gradient_ij
+            )
+            _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
+                               gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
+    else:
+        for c in range(n):
+            r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = _pair_viscosity(
+                c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel
+            )
+            coef = work[M_J + c] * (f_i * P_i + work[FP_J + c] + pi_ij)
+            coef *= gradient_ij
+            _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
+                               gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
 
 
 @threaded_jit
@@ -167,6 +366,7 @@ def force_pass(
     inverse_h_power,
     pair_kernel,
     own_kernel,
+    partners,
 ):
     """Momentum and energy rates with viscosity and artificial heat; mu_max for the time step.
     `form` is MEAN_H, MEAN_H_WEIGHTED or OWN_H; the energy rate is (p_i/rho_i^2)
@@ -178,75 +378,61 @@ def force_pass(
     only, the continuity pass's d0 the same). pressure_term (p / rho^2), heat_coefficient,
     inverse_h and inverse_h_power: each particle's, from `particle_terms` and
     `kernels.inverse_powers`, computed once, not once per pair; pair_kernel and own_kernel:
-    each pair's (dW/dr) / r at h_ij and h_i, from the continuity pass (the same values)."""
-    for i in prange(n_real):
-        P_i = pressure_term[i]
-        q_i = heat_coefficient[i]
-        x0, x1, x2 = x[i, 0], x[i, 1], x[i, 2]
-        v0, v1, v2 = v[i, 0], v[i, 1], v[i, 2]
-        ax = 0.0
-        ay = 0.0
-        az = 0.0
-        visc_work = 0.0
-        heat = 0.0
-        mu_i = 0.0
-        for k in range(np.uint64(start[i]), np.uint64(start[i + 1])):  # unsigned: the note above
-            j = np.uint64(idx[k])
-            dx0 = x0 - x[j, 0]
-            dx1 = x1 - x[j, 1]
-            dx2 = x2 - x[j, 2]
-            r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2  # unused axes are zero
-            vr = (v0 - v[j, 0]) * dx0 + (v1 - v[j, 1]) * dx1 + (v2 - v[j, 2]) * dx2
-            h_ij = 0.5 * (h[i] + h[j])
-            inverse_gap = 1.0 / (r2 + 0.01 * h_ij * h_ij)
-            inverse_rho_ij = 2.0 / (rho[i] + rho[j])
-            gradient_ij = pair_kernel[k]  # (dW/dr) / r at h_ij
-            P_j = pressure_term[j]
-            pi_ij, mu = viscosity_pi(vr, h_ij, 0.5 * (cs[i] + cs[j]), inverse_gap,
-                                     inverse_rho_ij, alpha, beta)  # fmt: skip
-            if switched:  # solver.viscosity.switch: Balsara's factor, the pair's mean
-                pi_ij *= 0.5 * (switch[i] + switch[j])
-            mu_i = max(mu_i, abs(mu))
-            if form == MEAN_H:
-                coef = m[j] * (P_i + P_j + pi_ij) * gradient_ij
-            elif form == MEAN_H_WEIGHTED:
-                coef = m[j] * (f[i] * P_i + f[j] * P_j + pi_ij) * gradient_ij
-            else:
-                r = math.sqrt(r2)
-                gradient_j = dwdr_inverse(r, inverse_h[j], inverse_h_power[j], dim)
-                coef = m[j] * (
-                    f[i] * P_i * own_kernel[k]
-                    + f[j] * P_j * gradient_j * inverse_distance(r)
-                    + pi_ij * gradient_ij
-                )
-            ax -= coef * dx0
-            ay -= coef * dx1
-            az -= coef * dx2
-            visc_work += 0.5 * m[j] * pi_ij * vr * gradient_ij
-            if material[j] != material[i]:
-                continue
-            q_j = heat_coefficient[j]
-            # 2 * q_bar = q_i + q_j; r dW/dr = r^2 (dW/dr) / r
-            heat += (
-                m[j] * (q_i + q_j) * (u[i] - u[j]) * r2 * gradient_ij * inverse_rho_ij
-                * inverse_gap
-            )  # fmt: skip
-        acc[i, 0] = ax
-        acc[i, 1] = ay
-        acc[i, 2] = az
-        du[i] = P_i * drho_energy[i] + visc_work + heat
-        mu_max[i] = mu_i
+    each pair's (dW/dr) / r at h_ij and h_i, from the continuity pass (the same values). Each
+    row in chunks: gathered (from `partners`: `fill_partners`), computed (vectorised), summed
+    in list order (the note above)."""
+    n_blocks = (n_real + PASS_BLOCK - 1) // PASS_BLOCK
+    for block in prange(n_blocks):
+        work = np.empty(GATHERED * PAIR_CHUNK)
+        terms = np.empty(6 * PAIR_CHUNK)
+        for i in range(block * PASS_BLOCK, min((block + 1) * PASS_BLOCK, n_real)):
+            P_i = pressure_term[i]
+            x0, x1, x2 = x[i, 0], x[i, 1], x[i, 2]
+            v0, v1, v2 = v[i, 0], v[i, 1], v[i, 2]
+            switch_i = switch[i] if switched else 1.0
+            f_i = 1.0 if form == MEAN_H else f[i]
+            ax = 0.0
+            ay = 0.0
+            az = 0.0
+            visc_work = 0.0
+            heat = 0.0
+            mu_i = 0.0
+            k0 = np.uint64(start[i])  # unsigned: the note above
+            k_end = np.uint64(start[i + 1])
+            while k0 < k_end:
+                k1 = min(k0 + np.uint64(PAIR_CHUNK), k_end)
+                n = np.int64(k1 - k0)
+                _gather_force(x0, x1, x2, v0, v1, v2, partners[i, PMAT], partners, idx, k0, n,
+                              work)  # fmt: skip
+                _force_terms(n, form, dim, alpha, beta, h[i], rho[i], cs[i], P_i, switch_i,
+                             f_i, heat_coefficient[i], u[i], work, terms, pair_kernel[k0:k1],
+                             own_kernel[k0:k1])  # fmt: skip
+                for c in range(n):  # in list order: the bits of the loop over pairs
+                    mu_i = max(mu_i, terms[MU_TERM + c])
+                    ax -= terms[AX_TERM + c]
+                    ay -= terms[AY_TERM + c]
+                    az -= terms[AZ_TERM + c]
+                    visc_work += terms[VISC_TERM + c]
+                    if work[SAME + c] != 0.0:
+                        heat += terms[HEAT_TERM + c]
+                k0 = k1
+            acc[i, 0] = ax
+            acc[i, 1] = ay
+            acc[i, 2] = az
+            du[i] = P_i * drho_energy[i] + visc_work + heat
+            mu_max[i] = mu_i
 
 
 def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
     """The continuity pass over the extended arrays; divv (and f with grad_h) to the ghosts."""
     a = arrays  # "density" and "masses": rho and m, or 1 and the areas in curvilinear geometry
     inverse_powers(a["h"].shape[0], dim, a["h"], a["inverse_h"], a["inverse_h_power"])
+    fill_geometry(a["h"].shape[0], a["x"], a["v"], a["h"], a["masses"], a["partners"])
     continuity_pass(grad_h, dim, n_real, a["x"], a["v"], a["density"], a["h"], a["masses"],
                     nbr[0], nbr[1], a["d0"], a["divv"], a["f"], a["g_own"],
                     a.get("f_max", 0.0), a.get("f_sparse", 0.0),
                     a.get("flat_gradient", False), a["inverse_h"], a["inverse_h_power"],
-                    a["pair_kernel"], a["own_kernel"])  # fmt: skip
+                    a["pair_kernel"], a["own_kernel"], a["partners"])  # fmt: skip
     copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 
@@ -275,12 +461,16 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
     copy_to_ghosts(a["f"], n_real, a["ghost_src"])
     particle_terms(a["h"].shape[0], a["p"], a["rho"], a["h"], a["cs"], a["divv"],
                    *coefficients[2:], a["pressure_term"], a["heat_coefficient"])  # fmt: skip
+    switched, switch = viscosity_switch(a)
+    fill_partners(a["h"].shape[0], form, switched, a["x"], a["v"], a["h"], a["m"], a["rho"],
+                  a["cs"], a["f"], a["pressure_term"], a["heat_coefficient"], a["u"],
+                  a["inverse_h"], a["material"], switch, a["partners"])  # fmt: skip
     force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
                a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1], *coefficients,
-               a["drho"], a["acc"], a["du"], a["mu_max"], *viscosity_switch(a),
+               a["drho"], a["acc"], a["du"], a["mu_max"], switched, switch,
                a.get("flat_gradient", False), a["pressure_term"], a["heat_coefficient"],
-               a["inverse_h"], a["inverse_h_power"], a["pair_kernel"],
-               a["own_kernel"])  # fmt: skip
+               a["inverse_h"], a["inverse_h_power"], a["pair_kernel"], a["own_kernel"],
+               a["partners"])  # fmt: skip
 
 
 @njit(cache=True)

@@ -59,7 +59,8 @@ from fvsph_cli.threads import one_thread
 # work arrays of the shared pair terms (methods/pairs.py), in Morton order over reals and
 # ghosts; a method adds its own (Method.work)
 WORK_ARRAYS = ("d0", "divv", "f", "g_own", "drho", "du", "mu_max", "inverse_h",
-               "inverse_h_power", "pressure_term", "heat_coefficient", "ring_power")  # fmt: skip
+               "inverse_h_power", "pressure_term", "heat_coefficient", "ring_power",
+               ("partners", 16))  # fmt: skip
 CORE_RATES = ("acc", "drho", "du", "dh")  # scattered by scatter_rates (dh from drho, eq. 14)
 # solver.free_surface = "normalised": its divergence, Shepard sums and moment scratch
 FREE_SURFACE_WORK = ("divv_norm", "shepard", ("moments", 18))
