@@ -234,7 +234,7 @@ BOX_LO0, BOX_LO1, BOX_LO2, BOX_HI0, BOX_HI1, BOX_HI2, BOX_HMAX, BOX_END = (
 BOX_ROWS = 8
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _gather_boxes(leaves, n_found, n_leaves, node_lo, node_hi, node_hmax, boxes):
     """The candidate leaves' boxes, largest h and the end of their particles (as floats)."""
     for k in range(n_found):

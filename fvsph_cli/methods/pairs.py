@@ -111,7 +111,7 @@ D0_TERM, DWDH_TERM, OWN_TERM = (row * PAIR_CHUNK for row in range(3))
 AX_TERM, AY_TERM, AZ_TERM, VISC_TERM, HEAT_TERM, MU_TERM = (row * PAIR_CHUNK for row in range(6))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def fill_geometry(n_all, x, v, h, m, partners):
     """The partner rows' x, v, h and m (the continuity pass's masses), reals and ghosts."""
     for i in range(n_all):
@@ -142,7 +142,7 @@ def fill_partners(n_all, form, switched, x, v, h, m, rho, cs, f, pressure_term,
         partners[i, PSWITCH] = switch[i] if switched else 1.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _gather_geometry(x0, x1, x2, v0, v1, v2, partners, idx, k0, n, work):
     """x_i - x_j, v_i - v_j, h_j and m_j of the n pairs from k0."""
     for c in range(n):
@@ -237,7 +237,7 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
                 g_own[i] = s_own
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _gather_force(x0, x1, x2, v0, v1, v2, material_i, partners, idx, k0, n, work):
     """The force pass's rows of the n pairs from k0, from the partner rows: the geometry,
     then j's rho, c, f p/rho^2, switch factor, heat coefficient, u, 1/h and whether i and j
@@ -262,7 +262,7 @@ def _gather_force(x0, x1, x2, v0, v1, v2, material_i, partners, idx, k0, n, work
         work[SAME + c] = 1.0 if partners[j, PMAT] == material_i else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _pair_viscosity(c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel):
     """The pair's r^2, v_ij . r_ij, 1 / (r^2 + 0.01 h_ij^2), 1 / rho_ij, (dW/dr) / r at h_ij,
     Pi_ij (times the pair's mean switch factor, 1 without the switch: the same bits) and
@@ -282,7 +282,7 @@ def _pair_viscosity(c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kerne
     return r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij, gradient_ij,
                        pi_ij, mu, q_i, u_i):  # fmt: skip
     """The pair's acceleration terms, viscous work, heat (kept within a material only, when
