@@ -465,6 +465,42 @@ def _line_of_sight_is_shortest(material: np.ndarray, seen: np.ndarray, detonator
     return detonators == 1 and one_material and bool(seen[explosive].all())
 
 
+def _straight_line_1d(x, material, speed, spacing, kind, pos, vec, time):
+    """The times of `line_of_sight_times` without its raster, where they are sure to be the
+    straight-line rule's: a 1D run of one explosive, no gap between neighbours over 1.2 of the
+    smallest spacing, one point or plane detonator within a spacing of it (the plain slab).
+    Every sample of every segment then lies within 0.6 spacings of a particle, so its raster
+    cell's centre within 0.85 < sqrt(0.9^2 + 0.25^2) spacings (`raster_materials` marks it),
+    and every path is clear. The same arithmetic as `detonator_distance`: the same bits (a
+    test forces the raster). None where any condition fails. Spares the first run of the slab
+    compiling the raster and the line-of-sight pass."""
+    explosive = material >= 0
+    if kind.shape[0] != 1 or kind[0] not in (DET_POINT, DET_PLANE):
+        return None
+    if (material[explosive] != material[explosive][0]).any() or (x[:, 1:] != 0.0).any():
+        return None
+    along = np.sort(x[explosive, 0])
+    smallest = float(spacing[explosive].min())
+    if (np.diff(along) > 1.2 * smallest).any():
+        return None
+    if not along[0] - smallest <= pos[0, 0] <= along[-1] + smallest:
+        return None
+    if kind[0] == DET_POINT:
+        d2 = np.zeros(x.shape[0])
+        for a in range(3):
+            d = x[:, a] - pos[0, a]
+            d2 += d * d
+        distance = np.sqrt(d2)
+    else:
+        s = np.zeros(x.shape[0])
+        for a in range(3):
+            s += (x[:, a] - pos[0, a]) * vec[0, a]
+        distance = np.abs(s)
+    t_light = np.where(explosive, time[0] + distance / speed, np.inf)
+    fire_time = np.where(explosive, time[0], 0.0)
+    return t_light, LightingReport(int(explosive.sum()), 0, 0, fire_time)
+
+
 def shortest_path_times(
     x: np.ndarray,
     explosive_material: np.ndarray,
@@ -484,8 +520,12 @@ def shortest_path_times(
     x = np.ascontiguousarray(x, np.float64)
     speed = np.where(material >= 0, speed, 1.0).astype(np.float64)
     spacing = np.ascontiguousarray(spacing, np.float64)
-    lo, cell, shape, grid = _raster(x, material, spacing, dimension, symmetry_axes)
     kind, pos, vec, radius, time = detonator_arrays(detonators, symmetry_axes)
+    if dimension == 1 and len(symmetry_axes) == 0:
+        straight = _straight_line_1d(x, material, speed, spacing, kind, pos, vec, time)
+        if straight is not None:
+            return straight
+    lo, cell, shape, grid = _raster(x, material, spacing, dimension, symmetry_axes)
     src_det = np.full(n, -1, np.int64)
     src_pt = np.zeros((n, 3))
     src_t = np.zeros(n)

@@ -205,3 +205,65 @@ def test_skipping_the_sweep_around_changes_no_time(monkeypatch, case_file, overr
     monkeypatch.setattr(lighting, "_line_of_sight_is_shortest", lambda *args: False)
     swept = build_state(case)
     assert np.array_equal(skipped.t_light, swept.t_light)
+
+
+@pytest.mark.parametrize(
+    "detonator, time",
+    [
+        (_det(), 0.0),  # at the run's end, half a spacing out: the slab
+        (_det(position=(0.05, 0.0, 0.0)), 1e-6),  # past the far end, within a spacing
+        (_det(position=(0.021, 0.0, 0.0)), 0.0),  # inside, between particles
+        (_det("plane", (0.0302, 0.0, 0.0), normal=(1.0, 0.0, 0.0)), 2e-7),
+        (_det("plane", (0.0, 0.0, 0.0), normal=(-1.0, 0.0, 0.0)), 0.0),
+    ],
+)
+def test_the_1d_straight_line_path_gives_the_raster_times(monkeypatch, detonator, time):
+    """One explosive in 1D with no gap: the times come without the raster (nothing of it is
+    built), and are those of the raster's line-of-sight pass bit for bit, its report too."""
+    import fvsph_cli.lighting as lighting
+
+    x = _line(50)
+    x[:, 0] += 1e-5 * np.sin(np.arange(50))  # off the lattice, gaps under 1.2 spacings
+    material = np.zeros(50, np.int64)
+    detonator.time = time
+
+    def no_raster(*args):
+        raise AssertionError("the raster was built")
+
+    with monkeypatch.context() as patched:
+        patched.setattr(lighting, "_raster", no_raster)
+        straight, straight_report = _times(x, material, [detonator], 1)
+    monkeypatch.setattr(lighting, "_straight_line_1d", lambda *args: None)
+    rastered, raster_report = _times(x, material, [detonator], 1)
+    assert np.array_equal(straight, rastered)
+    assert straight_report == raster_report
+    assert np.array_equal(straight_report.fire_time, raster_report.fire_time)
+
+
+@pytest.mark.parametrize(
+    "change",
+    ["gap", "two_explosives", "far_detonator", "two_detonators", "inert_particle"],
+)
+def test_the_1d_straight_line_path_is_not_taken_where_it_may_be_wrong(monkeypatch, change):
+    """A gap over 1.2 spacings, a second explosive, a detonator more than a spacing off the
+    run, two detonators or an inert particle in the run: the raster decides."""
+    import fvsph_cli.lighting as lighting
+
+    x = _line(40)
+    material = np.zeros(40, np.int64)
+    dets = [_det()]
+    if change == "gap":
+        x[20:, 0] += 0.5e-3
+    elif change == "two_explosives":
+        material[30:] = 1
+    elif change == "far_detonator":
+        dets = [_det(position=(-1.6e-3, 0.0, 0.0))]
+    elif change == "two_detonators":
+        dets = [_det(), _det(position=(0.04, 0.0, 0.0))]
+    else:
+        material[10] = -1
+    built = []
+    real_raster = lighting._raster
+    monkeypatch.setattr(lighting, "_raster", lambda *a: built.append(1) or real_raster(*a))
+    _times(x, material, dets, 1)
+    assert built
