@@ -31,7 +31,14 @@ PHASES = {  # module -> functions timed there (module globals, so that callers s
         "scatter_rates",
         "fill_ghosts",
     ),  # fmt: skip
-    "fvsph_cli.methods.pairs": ("continuity_pass", "force_pass", "copy_to_ghosts"),
+    "fvsph_cli.methods.pairs": (
+        "continuity_pass",
+        "force_pass",
+        "copy_to_ghosts",
+        "fill_geometry",
+        "fill_partners",
+        "particle_terms",
+    ),
     "fvsph_cli.methods.rings": ("ring_areas", "ring_force_pass", "curvilinear_terms"),
     "fvsph_cli.eos.jwl": ("update",),
     "fvsph_cli.burn": ("update_burn",),
