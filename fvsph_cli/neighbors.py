@@ -464,9 +464,9 @@ def _offsets(first, last, counts, start):
 @threaded_jit
 def _copy_rows(first, last, scratch, counts, start, idx):
     for i in prange(first, last):
-        s = start[i]
+        s = np.uint64(start[i])  # unsigned: no wraparound check per access (methods/pairs.py)
         row = scratch[i - first]
-        for k in range(counts[i]):
+        for k in range(np.uint64(counts[i])):
             idx[s + k] = row[k]
 
 
@@ -481,10 +481,10 @@ def lower_counts(n, start, idx, blocks, lower):
         for j in range(n):
             row[j] = 0
         for k in range(b * n // n_blocks, (b + 1) * n // n_blocks):
-            for e in range(start[k], start[k + 1]):
+            for e in range(np.uint64(start[k]), np.uint64(start[k + 1])):  # unsigned: above
                 j = idx[e]
                 if j < n:
-                    row[j] += 1
+                    row[np.uint64(j)] += 1
     for j in prange(n):
         total = 0
         for b in range(n_blocks):
@@ -508,9 +508,10 @@ def full_rows(n, half_start, half_idx, lower, whole, blocks, start, idx):
 @threaded_jit
 def _copy_upper(n, half_start, half_idx, lower, start, idx):
     for i in prange(n):
-        s = start[i] + lower[i] - half_start[i]
-        for e in range(half_start[i], half_start[i + 1]):
-            idx[s + e] = half_idx[e]
+        s = start[i] + lower[i]
+        for e in range(np.uint64(half_start[i]), np.uint64(half_start[i + 1])):  # unsigned
+            idx[np.uint64(s)] = half_idx[e]
+            s += 1
 
 
 @threaded_jit
@@ -530,11 +531,12 @@ def _copy_lower(n, half_start, half_idx, blocks, idx):
     for b in prange(n_blocks):
         position = blocks[b]
         for k in range(b * n // n_blocks, (b + 1) * n // n_blocks):  # increasing k
-            for e in range(half_start[k], half_start[k + 1]):
+            for e in range(np.uint64(half_start[k]), np.uint64(half_start[k + 1])):  # unsigned
                 j = half_idx[e]
                 if j < n:
-                    idx[position[j]] = k
-                    position[j] += 1
+                    slot = np.uint64(j)
+                    idx[np.uint64(position[slot])] = k
+                    position[slot] += 1
 
 
 @threaded_jit
