@@ -12,7 +12,7 @@ from numba import njit
 SUPPORT = 2.0  # kernel support radius in units of h
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sigma(dim: int) -> float:
     """Normalisation constant of the cubic spline in `dim` dimensions."""
     if dim == 1:
@@ -28,7 +28,7 @@ def sigma(dim: int) -> float:
 # values are bit for bit those of the piecewise form.
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shape_f(q: float) -> float:
     """Dimensionless kernel shape f(q)."""
     inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q
@@ -38,7 +38,7 @@ def shape_f(q: float) -> float:
     return value if q < 2.0 else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shape_df(q: float) -> float:
     """f'(q)."""
     inner = -3.0 * q + 2.25 * q * q
@@ -70,7 +70,7 @@ def kernel_dwdh(r: float, h: float, dim: int) -> float:
 FLAT_BELOW = 2.0 / 3.0  # q of the spline's steepest slope, f'(2/3) = -1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shape_df_flat(q: float) -> float:
     """f'(q) held at its steepest, -1, inside q < 2/3 (Thomas & Couchman, MNRAS 257, 11,
     1992): the repulsion of a pair no longer fades as the two close in. With h = 1.5
@@ -96,7 +96,7 @@ def pair_dwdr(r: float, h: float, dim: int, flat: bool) -> float:
 # pair). Products round differently from the quotients above, by an ulp or so.
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def inverse_power(inverse_h: float, dim: int) -> float:
     """(1/h)^(d+1) by products."""
     square = inverse_h * inverse_h
@@ -116,20 +116,20 @@ def inverse_powers(n: int, dim: int, h, inverse_h, inverse_h_power) -> None:
         inverse_h_power[i] = inverse_power(inverse, dim)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def dwdr_inverse(r: float, inverse_h: float, inverse_h_power: float, dim: int) -> float:
     """dW/dr from 1/h and 1/h^(d+1)."""
     return sigma(dim) * shape_df(r * inverse_h) * inverse_h_power
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def dwdh_inverse(r: float, inverse_h: float, inverse_h_power: float, dim: int) -> float:
     """dW/dh from 1/h and 1/h^(d+1)."""
     q = r * inverse_h
     return -sigma(dim) * (dim * shape_f(q) + q * shape_df(q)) * inverse_h_power
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pair_dwdr_inverse(r: float, inverse_h: float, dim: int, flat: bool) -> float:
     """`pair_dwdr` from 1/h."""
     q = r * inverse_h

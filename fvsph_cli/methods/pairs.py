@@ -64,7 +64,7 @@ def fill_value(n, arr, value):
         arr[i] = value
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def viscosity_pi(vr, h_ij, c_ij, inverse_gap, inverse_rho_ij, alpha, beta):
     """Monaghan (1992) artificial viscosity Pi_ij and mu_ij, for approaching pairs only
     (computed for every pair and selected: no branch, see kernels.py); inverse_gap =
@@ -75,7 +75,7 @@ def viscosity_pi(vr, h_ij, c_ij, inverse_gap, inverse_rho_ij, alpha, beta):
     return (pi if approaching else 0.0), (mu if approaching else 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def inverse_distance(r):
     """1 / r; 1 for coincident particles, whose kernel gradient is 0 (dW/dr(0) = 0)."""
     return 1.0 / r if r > 0.0 else 1.0
@@ -185,7 +185,7 @@ def _continuity_terms(n, dim, flat, grad_h, h_i, inverse_h_i, inverse_hp_i, work
 @threaded_jit
 def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, f, g_own,
                     f_max, f_sparse, flat, inverse_h, inverse_h_power, pair_kernel,
-                    own_kernel, partners):  # fmt: skip
+                    own_kernel, partners, store_kernels):  # fmt: skip
     """drho/dt with the h_ij kernel (d0), velocity divergence, and with grad_h also the seed's
     f_i (eq. 15; where f_max > 0 and f_i would pass it or be negative, f_sparse) and the own-h
     continuity sum
@@ -193,14 +193,15 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
     flattened gradient (solver.kernel_gradient), its energy partner. inverse_h and
     inverse_h_power: each particle's 1/h and 1/h^(d+1) (`kernels.inverse_powers`). Each
     pair's (dW/dr) / r at h_ij (and, with grad_h, at h_i) goes to pair_kernel[k]
-    (own_kernel[k]) for the force pass: grad_i W = (x_i - x_j) times it, the same values,
-    not computed twice (the force pass took 1.46 times as long recomputing them). Each row in
+    (own_kernel[k]) with `store_kernels`, for the area form's force pass (`rings`): grad_i W
+    = (x_i - x_j) times it (the Cartesian force pass computes them again). Each row in
     chunks: gathered (from `partners`: `fill_geometry`), computed (vectorised), summed in list
     order (the note above)."""
     n_blocks = (n_real + PASS_BLOCK - 1) // PASS_BLOCK
     for block in prange(n_blocks):
         work = np.empty(GATHERED * PAIR_CHUNK)
         terms = np.empty(3 * PAIR_CHUNK)
+        chunk_kernels = np.empty((2, PAIR_CHUNK))  # where they are not kept
         for i in range(block * PASS_BLOCK, min((block + 1) * PASS_BLOCK, n_real)):
             s_d0 = 0.0
             inverse_h_i = inverse_h[i]
@@ -216,8 +217,12 @@ def continuity_pass(grad_h, dim, n_real, x, v, rho, h, m, start, idx, d0, divv, 
                 k1 = min(k0 + np.uint64(PAIR_CHUNK), k_end)
                 n = np.int64(k1 - k0)
                 _gather_geometry(x0, x1, x2, v0, v1, v2, partners, idx, k0, n, work)
+                if store_kernels:
+                    pk, ok = pair_kernel[k0:k1], own_kernel[k0:k1]
+                else:
+                    pk, ok = chunk_kernels[0, :n], chunk_kernels[1, :n]
                 _continuity_terms(n, dim, flat, grad_h, h[i], inverse_h_i, inverse_hp_i, work,
-                                  terms, pair_kernel[k0:k1], own_kernel[k0:k1])  # fmt: skip
+                                  terms, pk, ok)  # fmt: skip
                 for c in range(n):  # in list order: the bits of the loop over pairs
                     s_d0 += terms[D0_TERM + c]
                 if grad_h:
@@ -263,10 +268,10 @@ def _gather_force(x0, x1, x2, v0, v1, v2, material_i, partners, idx, k0, n, work
 
 
 @njit(cache=True, inline="always")
-def _pair_viscosity(c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel):
-    """The pair's r^2, v_ij . r_ij, 1 / (r^2 + 0.01 h_ij^2), 1 / rho_ij, (dW/dr) / r at h_ij,
-    Pi_ij (times the pair's mean switch factor, 1 without the switch: the same bits) and
-    mu_ij."""
+def _pair_viscosity(c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta):
+    """The pair's r^2, r, 1 / r, v_ij . r_ij, 1 / (r^2 + 0.01 h_ij^2), 1 / rho_ij,
+    (dW/dr) / r at h_ij (the continuity pass's value: the same arithmetic), Pi_ij (times the
+    pair's mean switch factor, 1 without the switch: the same bits) and mu_ij."""
     dx0 = work[DX0 + c]
     dx1 = work[DX1 + c]
     dx2 = work[DX2 + c]
@@ -275,11 +280,13 @@ def _pair_viscosity(c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kerne
     h_ij = 0.5 * (h_i + work[H_J + c])
     inverse_gap = 1.0 / (r2 + 0.01 * h_ij * h_ij)
     inverse_rho_ij = 2.0 / (rho_i + work[RHO_J + c])
-    gradient_ij = pair_kernel[c]  # (dW/dr) / r at h_ij
+    r = math.sqrt(r2)
+    inverse_r = inverse_distance(r)
+    gradient_ij = pair_dwdr_inverse(r, 2.0 / (h_i + work[H_J + c]), dim, flat) * inverse_r
     pi_ij, mu = viscosity_pi(vr, h_ij, 0.5 * (cs_i + work[CS_J + c]), inverse_gap,
                              inverse_rho_ij, alpha, beta)  # fmt: skip
     pi_ij *= 0.5 * (switch_i + work[SWITCH_J + c])  # solver.viscosity.switch: Balsara's
-    return r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu
+    return r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu
 
 
 @njit(cache=True, inline="always")
@@ -301,29 +308,32 @@ def _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij
 
 
 @njit(cache=True, error_model="numpy")
-def _force_terms(n, form, dim, alpha, beta, h_i, rho_i, cs_i, P_i, switch_i, f_i, q_i, u_i,
-                 work, terms, pair_kernel, own_kernel):  # fmt: skip
+def _force_terms(n, form, dim, flat, alpha, beta, h_i, inverse_h_i, inverse_hp_i, rho_i, cs_i,
+                 P_i, switch_i, f_i, q_i, u_i, work, terms):  # fmt: skip
     """Each pair's terms of the force pass's sums. A loop per pressure form, neither with a
-    branch (MEAN_H is MEAN_H_WEIGHTED with f = 1: the same bits, as is the switch factor 1)."""
+    branch (MEAN_H is MEAN_H_WEIGHTED with f = 1: the same bits, as is the switch factor 1).
+    The kernel gradients at h_ij and h_i are the continuity pass's, computed again: in the
+    vectorised loop that took less time than storing them there and loading them here (16
+    bytes a pair: 73 MB a step for the full charge)."""
     if form == OWN_H:
         for c in range(n):
-            r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = _pair_viscosity(
-                c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel
+            r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = (
+                _pair_viscosity(c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta)
             )
-            r = math.sqrt(r2)
+            gradient_i = dwdr_inverse(r, inverse_h_i, inverse_hp_i, dim) * inverse_r
             inverse_h_j = work[INV_H_J + c]  # 1/h_j^(d+1) as `kernels.inverse_powers` makes it
             gradient_j = dwdr_inverse(r, inverse_h_j, inverse_power(inverse_h_j, dim), dim)
             coef = work[M_J + c] * (
-                f_i * P_i * own_kernel[c]
-                + work[FP_J + c] * gradient_j * inverse_distance(r)
+                f_i * P_i * gradient_i
+                + work[FP_J + c] * gradient_j * inverse_r
                 + pi_ij * gradient_ij
             )
             _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
                                gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
     else:
         for c in range(n):
-            r2, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = _pair_viscosity(
-                c, work, h_i, rho_i, cs_i, switch_i, alpha, beta, pair_kernel
+            r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = (
+                _pair_viscosity(c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta)
             )
             coef = work[M_J + c] * (f_i * P_i + work[FP_J + c] + pi_ij)
             coef *= gradient_ij
@@ -364,8 +374,6 @@ def force_pass(
     heat_coefficient,
     inverse_h,
     inverse_h_power,
-    pair_kernel,
-    own_kernel,
     partners,
 ):
     """Momentum and energy rates with viscosity and artificial heat; mu_max for the time step.
@@ -377,10 +385,9 @@ def force_pass(
     held at its steepest inside q < 2/3 (solver.kernel_gradient = "thomas_couchman"; MEAN_H
     only, the continuity pass's d0 the same). pressure_term (p / rho^2), heat_coefficient,
     inverse_h and inverse_h_power: each particle's, from `particle_terms` and
-    `kernels.inverse_powers`, computed once, not once per pair; pair_kernel and own_kernel:
-    each pair's (dW/dr) / r at h_ij and h_i, from the continuity pass (the same values). Each
-    row in chunks: gathered (from `partners`: `fill_partners`), computed (vectorised), summed
-    in list order (the note above)."""
+    `kernels.inverse_powers`, computed once, not once per pair. Each row in chunks: gathered
+    (from `partners`: `fill_partners`), computed (vectorised), summed in list order (the
+    note above)."""
     n_blocks = (n_real + PASS_BLOCK - 1) // PASS_BLOCK
     for block in prange(n_blocks):
         work = np.empty(GATHERED * PAIR_CHUNK)
@@ -404,9 +411,9 @@ def force_pass(
                 n = np.int64(k1 - k0)
                 _gather_force(x0, x1, x2, v0, v1, v2, partners[i, PMAT], partners, idx, k0, n,
                               work)  # fmt: skip
-                _force_terms(n, form, dim, alpha, beta, h[i], rho[i], cs[i], P_i, switch_i,
-                             f_i, heat_coefficient[i], u[i], work, terms, pair_kernel[k0:k1],
-                             own_kernel[k0:k1])  # fmt: skip
+                _force_terms(n, form, dim, flat, alpha, beta, h[i], inverse_h[i],
+                             inverse_h_power[i], rho[i], cs[i], P_i, switch_i, f_i,
+                             heat_coefficient[i], u[i], work, terms)  # fmt: skip
                 for c in range(n):  # in list order: the bits of the loop over pairs
                     mu_i = max(mu_i, terms[MU_TERM + c])
                     ax -= terms[AX_TERM + c]
@@ -432,7 +439,8 @@ def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
                     nbr[0], nbr[1], a["d0"], a["divv"], a["f"], a["g_own"],
                     a.get("f_max", 0.0), a.get("f_sparse", 0.0),
                     a.get("flat_gradient", False), a["inverse_h"], a["inverse_h_power"],
-                    a["pair_kernel"], a["own_kernel"], a["partners"])  # fmt: skip
+                    a["pair_kernel"], a["own_kernel"], a["partners"],
+                    a["area_form"])  # fmt: skip
     copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 
@@ -469,8 +477,7 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
                a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1], *coefficients,
                a["drho"], a["acc"], a["du"], a["mu_max"], switched, switch,
                a.get("flat_gradient", False), a["pressure_term"], a["heat_coefficient"],
-               a["inverse_h"], a["inverse_h_power"], a["pair_kernel"], a["own_kernel"],
-               a["partners"])  # fmt: skip
+               a["inverse_h"], a["inverse_h_power"], a["partners"])  # fmt: skip
 
 
 @njit(cache=True)

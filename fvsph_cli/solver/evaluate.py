@@ -439,8 +439,9 @@ class Evaluator:
         for name in WORK_ARRAYS + self.method.work + free_surface:
             name, width = name if isinstance(name, tuple) else (name, 0)
             arrays[name] = ws.get(name, n_all, width=width)  # (the ghosts are known now)
-        # each pair's kernel derivatives, from the continuity pass to the force pass
-        n_pairs = nbr[1].shape[0]
+        # each pair's kernel derivatives, from the continuity pass to the area form's force
+        # pass (methods/rings.py; the Cartesian one computes them again: none kept)
+        n_pairs = nbr[1].shape[0] if self.area_form else 1
         arrays["pair_kernel"] = ws.get("pair_kernel", n_pairs)
         arrays["own_kernel"] = ws.get("own_kernel", n_pairs)
         arrays["acc"] = ws.get("acc", n, width=3)

@@ -27,7 +27,7 @@ def _f_of_two(f_sparse: float, far: float) -> np.ndarray:
     fill_geometry(2, x, v, h, area, partners)
     continuity_pass(True, 2, 2, x, v, unit, h, area, start, idx, d0, divv, f, g_own,
                     RING_F_MAX, f_sparse, False, 1.0 / h, 1.0 / h**3, np.zeros(2),
-                    np.zeros(2), partners)  # fmt: skip
+                    np.zeros(2), partners, True)  # fmt: skip
     return f
 
 
@@ -173,7 +173,9 @@ def _reference_acceleration(a, start, idx, form, pair_kernel, own_kernel, pressu
 def test_the_chunked_passes_give_the_scalar_loops_bits(form_name):
     """The passes gather each row's partners in chunks of PAIR_CHUNK, compute the pair terms
     over the chunk (vectorised) and sum them in list order: bit for bit the one scalar loop
-    per row, for rows of two and three chunks (all 150 particles see each other)."""
+    per row, for rows of two and three chunks (all 150 particles see each other); the force
+    pass computes the kernel gradients again, and they are the continuity pass's (kept in
+    its pair arrays with store_kernels, for the area form), which the reference uses."""
     from fvsph_cli.kernels import inverse_powers
     from fvsph_cli.methods import pairs
 
@@ -192,13 +194,18 @@ def test_the_chunked_passes_give_the_scalar_loops_bits(form_name):
     pair_kernel, own_kernel = np.zeros(idx.shape[0]), np.zeros(idx.shape[0])
     continuity_pass(True, 3, n, a["x"], a["v"], a["rho"], a["h"], a["m"], start, idx, d0, divv,
                     f, g_own, 0.0, 0.0, False, inverse_h, inverse_hp, pair_kernel, own_kernel,
-                    partners)  # fmt: skip
+                    partners, True)  # fmt: skip
     want_d0, want_own, want_pair, want_own_kernel = _reference_continuity(
         a, start, idx, inverse_h, inverse_hp
     )
     for got, want in ((d0, want_d0), (g_own, want_own), (pair_kernel, want_pair),
                       (own_kernel, want_own_kernel)):  # fmt: skip
         np.testing.assert_array_equal(got, want)
+    unkept = np.zeros(n)
+    continuity_pass(True, 3, n, a["x"], a["v"], a["rho"], a["h"], a["m"], start, idx, unkept,
+                    np.zeros(n), np.zeros(n), np.zeros(n), 0.0, 0.0, False, inverse_h,
+                    inverse_hp, np.zeros(1), np.zeros(1), partners, False)  # fmt: skip
+    np.testing.assert_array_equal(unkept, d0)
 
     pressure_term, heat = np.empty(n), np.empty(n)
     pairs.particle_terms(n, a["p"], a["rho"], a["h"], a["cs"], divv, 0.1, 1.0, pressure_term,
@@ -210,7 +217,7 @@ def test_the_chunked_passes_give_the_scalar_loops_bits(form_name):
     pairs.force_pass(form, 3, n, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
                      a["cs"], a["f"], divv, a["material"], start, idx, 1.0, 2.0, 0.1, 1.0, d0,
                      acc, du, mu_max, True, a["switch"], False, pressure_term, heat, inverse_h,
-                     inverse_hp, pair_kernel, own_kernel, partners)  # fmt: skip
+                     inverse_hp, partners)  # fmt: skip
     if form == pairs.MEAN_H:
         a = dict(a, f=np.ones(n))
     want_acc, want_mu = _reference_acceleration(a, start, idx, form, pair_kernel, own_kernel,
