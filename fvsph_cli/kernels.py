@@ -11,6 +11,10 @@ from numba import njit
 
 SUPPORT = 2.0  # kernel support radius in units of h
 
+# The small kernel functions inline at Numba's level (inline="always"): the pair passes'
+# vectorised term loops (methods/pairs.py) must hold no call, and LLVM left one in the force
+# pass's larger loop. The arithmetic is the same.
+
 
 @njit(cache=True, inline="always")
 def sigma(dim: int) -> float:

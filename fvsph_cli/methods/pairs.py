@@ -84,15 +84,16 @@ def inverse_distance(r):
 # The pair loops run in three steps over each chunk of a row (PAIR_CHUNK pairs): the
 # partners' values gathered into a buffer, the pair terms computed over it, then summed in
 # list order. The middle loop has no indirect load and no sum, so LLVM vectorises it (4 pairs
-# at a time with AVX2), given two things: no branch, and Numba's default error model checks
+# at a time with AVX2), given three things. No branch: Numba's default error model checks
 # every float division for a zero divisor, so the term functions use error_model="numpy"
-# (their divisors, h_i + h_j, rho_i + rho_j, r^2 + 0.01 h^2 and r > 0, are never zero); and
-# few overlap checks: the buffer's rows lie at constant offsets (a flat array), so that LLVM
+# (their divisors, h_i + h_j, rho_i + rho_j, r^2 + 0.01 h^2 and r > 0, are never zero). Few
+# overlap checks: the buffer's rows lie at constant offsets (a flat array), so that LLVM
 # checks it against each other array once, not row by row ("too many memory checks" kept the
-# force pass scalar with 2D buffers). Each lane does the scalar loop's operations in its
-# order and the sums run in list order: the same bits (the regression matrix). On one thread
-# at the quarter charge's end, the continuity pass took 12 ms against 21, the force pass
-# (OWN_H) 14 against 24.
+# force pass scalar with 2D buffers). No call: the kernels inline at Numba's level
+# (kernels.py; "call instruction cannot be vectorized" otherwise). Each lane does the scalar
+# loop's operations in its order and the sums run in list order: the same bits (the
+# regression matrix). On one thread at the quarter charge's end, the continuity pass took
+# 12 ms against 21, the force pass (OWN_H) 14 against 24.
 PAIR_CHUNK = 64
 PASS_BLOCK = 64  # particles per parallel task (one set of buffers each)
 # The partners' values are read from one row per particle (`partners`, 16 columns, filled
