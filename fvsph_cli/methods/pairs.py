@@ -127,11 +127,12 @@ def fill_geometry(n_all, x, v, h, m, partners):
 
 
 @njit(cache=True)
-def fill_partners(n_all, form, switched, x, v, h, m, rho, cs, f, pressure_term,
-                  heat_coefficient, u, inverse_h, material, switch, partners):  # fmt: skip
-    """Every column of the partner rows for the force pass: f p/rho^2 (MEAN_H: p/rho^2; the
-    product a pair made), the switch factor (1 without the switch) and the material."""
-    fill_geometry(n_all, x, v, h, m, partners)
+def fill_partners(n_all, form, switched, rho, cs, f, pressure_term, heat_coefficient, u,
+                  inverse_h, material, switch, partners):  # fmt: skip
+    """The partner rows' columns for the force pass beyond the geometry, which `continuity`
+    filled (`fill_geometry`; its masses are m in the mass form, the one that comes here):
+    f p/rho^2 (MEAN_H: p/rho^2; the product a pair made), the switch factor (1 without the
+    switch) and the material."""
     for i in range(n_all):
         partners[i, PRHO] = rho[i]
         partners[i, PCS] = cs[i]
@@ -144,18 +145,24 @@ def fill_partners(n_all, form, switched, x, v, h, m, rho, cs, f, pressure_term,
 
 
 @njit(cache=True, inline="always")
+def _gather_pair_geometry(c, j, x0, x1, x2, v0, v1, v2, partners, work):
+    """Pair c's x_i - x_j, v_i - v_j, h_j and m_j, j's from its partner row."""
+    work[DX0 + c] = x0 - partners[j, PX0]
+    work[DX1 + c] = x1 - partners[j, PX1]
+    work[DX2 + c] = x2 - partners[j, PX2]
+    work[DV0 + c] = v0 - partners[j, PV0]
+    work[DV1 + c] = v1 - partners[j, PV1]
+    work[DV2 + c] = v2 - partners[j, PV2]
+    work[H_J + c] = partners[j, PH]
+    work[M_J + c] = partners[j, PM]
+
+
+@njit(cache=True, inline="always")
 def _gather_geometry(x0, x1, x2, v0, v1, v2, partners, idx, k0, n, work):
-    """x_i - x_j, v_i - v_j, h_j and m_j of the n pairs from k0."""
+    """The geometry rows of the n pairs from k0."""
     for c in range(n):
         j = np.uint64(idx[k0 + np.uint64(c)])  # unsigned: the note above
-        work[DX0 + c] = x0 - partners[j, PX0]
-        work[DX1 + c] = x1 - partners[j, PX1]
-        work[DX2 + c] = x2 - partners[j, PX2]
-        work[DV0 + c] = v0 - partners[j, PV0]
-        work[DV1 + c] = v1 - partners[j, PV1]
-        work[DV2 + c] = v2 - partners[j, PV2]
-        work[H_J + c] = partners[j, PH]
-        work[M_J + c] = partners[j, PM]
+        _gather_pair_geometry(c, j, x0, x1, x2, v0, v1, v2, partners, work)
 
 
 @njit(cache=True, error_model="numpy")
@@ -250,14 +257,7 @@ def _gather_force(x0, x1, x2, v0, v1, v2, material_i, partners, idx, k0, n, work
     are of one material (1 or 0)."""
     for c in range(n):
         j = np.uint64(idx[k0 + np.uint64(c)])  # unsigned: the note above
-        work[DX0 + c] = x0 - partners[j, PX0]
-        work[DX1 + c] = x1 - partners[j, PX1]
-        work[DX2 + c] = x2 - partners[j, PX2]
-        work[DV0 + c] = v0 - partners[j, PV0]
-        work[DV1 + c] = v1 - partners[j, PV1]
-        work[DV2 + c] = v2 - partners[j, PV2]
-        work[H_J + c] = partners[j, PH]
-        work[M_J + c] = partners[j, PM]
+        _gather_pair_geometry(c, j, x0, x1, x2, v0, v1, v2, partners, work)
         work[RHO_J + c] = partners[j, PRHO]
         work[CS_J + c] = partners[j, PCS]
         work[FP_J + c] = partners[j, PFP]
@@ -471,9 +471,9 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
     particle_terms(a["h"].shape[0], a["p"], a["rho"], a["h"], a["cs"], a["divv"],
                    *coefficients[2:], a["pressure_term"], a["heat_coefficient"])  # fmt: skip
     switched, switch = viscosity_switch(a)
-    fill_partners(a["h"].shape[0], form, switched, a["x"], a["v"], a["h"], a["m"], a["rho"],
-                  a["cs"], a["f"], a["pressure_term"], a["heat_coefficient"], a["u"],
-                  a["inverse_h"], a["material"], switch, a["partners"])  # fmt: skip
+    fill_partners(a["h"].shape[0], form, switched, a["rho"], a["cs"], a["f"],
+                  a["pressure_term"], a["heat_coefficient"], a["u"], a["inverse_h"],
+                  a["material"], switch, a["partners"])  # fmt: skip
     force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
                a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1], *coefficients,
                a["drho"], a["acc"], a["du"], a["mu_max"], switched, switch,

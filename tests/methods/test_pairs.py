@@ -98,6 +98,17 @@ def _cloud(n: int, seed: int = 3):
     }  # fmt: skip
 
 
+def _pair_geometry(x, v, i, j):
+    """x_i - x_j, r^2 and v_ij . r_ij as the passes sum them (axis by axis, in order)."""
+    dx = [x[i, a] - x[j, a] for a in range(3)]
+    dv = [v[i, a] - v[j, a] for a in range(3)]
+    return (
+        dx,
+        dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2],
+        dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2],
+    )
+
+
 def _reference_continuity(a, start, idx, inverse_h, inverse_hp):
     """The pass as one scalar loop over each row (the code before the chunked, vectorised
     form), in Python with the kernels' own Python functions."""
@@ -108,17 +119,13 @@ def _reference_continuity(a, start, idx, inverse_h, inverse_hp):
     pair_dwdr, inverse_r_of = pair_dwdr_inverse.py_func, inverse_distance.py_func
     x, v, h, m = a["x"], a["v"], a["h"], a["m"]
     n = h.shape[0]
-    d0, dwdh_sum, own = np.zeros(n), np.zeros(n), np.zeros(n)
+    d0, own, f = np.zeros(n), np.zeros(n), np.zeros(n)
     pair_kernel, own_kernel = np.zeros(idx.shape[0]), np.zeros(idx.shape[0])
     for i in range(n):
         s_d0, s_dwdh, s_own = 0.0, m[i] * dwdh(0.0, inverse_h[i], inverse_hp[i], 3), 0.0
         for k in range(start[i], start[i + 1]):
             j = idx[k]
-            dx = [x[i, a] - x[j, a] for a in range(3)]
-            r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]
-            vr = sum(
-                ((v[i, a] - v[j, a]) * dx[a] for a in range(1, 3)), (v[i, 0] - v[j, 0]) * dx[0]
-            )
+            dx, r2, vr = _pair_geometry(x, v, i, j)
             r = np.sqrt(r2)
             inverse_r = inverse_r_of(r)
             pair_kernel[k] = pair_dwdr(r, 2.0 / (h[i] + h[j]), 3, False) * inverse_r
@@ -126,8 +133,9 @@ def _reference_continuity(a, start, idx, inverse_h, inverse_hp):
             own_kernel[k] = dwdr(r, inverse_h[i], inverse_hp[i], 3) * inverse_r
             s_dwdh += m[j] * dwdh(r, inverse_h[i], inverse_hp[i], 3)
             s_own += m[j] * vr * own_kernel[k]
-        d0[i], dwdh_sum[i], own[i] = s_d0, s_dwdh, s_own
-    return d0, own, pair_kernel, own_kernel
+        d0[i], own[i] = s_d0, s_own
+        f[i] = 1.0 / (1.0 + h[i] * s_dwdh / (3 * a["rho"][i]))  # seed eq. 15, no bound
+    return d0, own, f, pair_kernel, own_kernel
 
 
 def _reference_acceleration(a, start, idx, form, pair_kernel, own_kernel, pressure_term,
@@ -144,11 +152,7 @@ def _reference_acceleration(a, start, idx, form, pair_kernel, own_kernel, pressu
         total, mu_i = [0.0, 0.0, 0.0], 0.0
         for k in range(start[i], start[i + 1]):
             j = idx[k]
-            dx = [x[i, a] - x[j, a] for a in range(3)]
-            r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]
-            vr = sum(
-                ((v[i, a] - v[j, a]) * dx[a] for a in range(1, 3)), (v[i, 0] - v[j, 0]) * dx[0]
-            )
+            dx, r2, vr = _pair_geometry(x, v, i, j)
             h_ij = 0.5 * (h[i] + h[j])
             pi_ij, mu = viscosity_pi.py_func(vr, h_ij, 0.5 * (cs[i] + cs[j]),
                                              1.0 / (r2 + 0.01 * h_ij * h_ij),
@@ -195,10 +199,10 @@ def test_the_chunked_passes_give_the_scalar_loops_bits(form_name):
     continuity_pass(True, 3, n, a["x"], a["v"], a["rho"], a["h"], a["m"], start, idx, d0, divv,
                     f, g_own, 0.0, 0.0, False, inverse_h, inverse_hp, pair_kernel, own_kernel,
                     partners, True)  # fmt: skip
-    want_d0, want_own, want_pair, want_own_kernel = _reference_continuity(
+    want_d0, want_own, want_f, want_pair, want_own_kernel = _reference_continuity(
         a, start, idx, inverse_h, inverse_hp
     )
-    for got, want in ((d0, want_d0), (g_own, want_own), (pair_kernel, want_pair),
+    for got, want in ((d0, want_d0), (g_own, want_own), (f, want_f), (pair_kernel, want_pair),
                       (own_kernel, want_own_kernel)):  # fmt: skip
         np.testing.assert_array_equal(got, want)
     unkept = np.zeros(n)
@@ -210,9 +214,8 @@ def test_the_chunked_passes_give_the_scalar_loops_bits(form_name):
     pressure_term, heat = np.empty(n), np.empty(n)
     pairs.particle_terms(n, a["p"], a["rho"], a["h"], a["cs"], divv, 0.1, 1.0, pressure_term,
                          heat)  # fmt: skip
-    pairs.fill_partners(n, form, True, a["x"], a["v"], a["h"], a["m"], a["rho"], a["cs"],
-                        a["f"], pressure_term, heat, a["u"], inverse_h, a["material"],
-                        a["switch"], partners)  # fmt: skip
+    pairs.fill_partners(n, form, True, a["rho"], a["cs"], a["f"], pressure_term, heat, a["u"],
+                        inverse_h, a["material"], a["switch"], partners)  # fmt: skip
     acc, du, mu_max = np.zeros((n, 3)), np.zeros(n), np.zeros(n)
     pairs.force_pass(form, 3, n, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
                      a["cs"], a["f"], divv, a["material"], start, idx, 1.0, 2.0, 0.1, 1.0, d0,
