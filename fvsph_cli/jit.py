@@ -75,6 +75,22 @@ class ThreadedFunction:
         return self.parallel(*args, **kwargs)
 
 
+def threaded_variant(fn: Callable, suffix: str, **names) -> ThreadedFunction:
+    """A threaded function of `fn`'s code with the module globals `names` replaced, under its
+    own cache name (fn's qualified name + "__" + suffix): for a pass whose callee a run fixes
+    (the force pass's pair terms per pressure form), so that a run compiles only the variant
+    it calls. fn's module must hold everything fn names when this is called (its namespace
+    is copied then)."""
+    namespace = dict(fn.__globals__)
+    namespace.update(names)
+    copy = types.FunctionType(fn.__code__, namespace, fn.__name__, fn.__defaults__,
+                              fn.__closure__)  # fmt: skip
+    copy.__qualname__ = f"{fn.__qualname__}__{suffix}"
+    copy.__module__ = fn.__module__
+    copy.__doc__ = fn.__doc__
+    return ThreadedFunction(copy)
+
+
 def threaded_jit(fn: Callable) -> ThreadedFunction:
     """@njit(cache=True, parallel=True) with a serial twin for one-thread runs."""
     return ThreadedFunction(fn)

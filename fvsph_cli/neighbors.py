@@ -52,9 +52,10 @@ def morton_keys(x, n, dim, keys):
     """Z-order key of each of the first n positions, on a grid over their bounding box."""
     bits = KEY_BITS // dim
     top = (1 << bits) - 1
-    lo0, s0 = _axis_grid(x, n, 0, dim, top)
-    lo1, s1 = _axis_grid(x, n, 1, dim, top)
-    lo2, s2 = _axis_grid(x, n, 2, dim, top)
+    # np.int64(axis), not the literal: Numba compiles a callee once per literal argument
+    lo0, s0 = _axis_grid(x, n, np.int64(0), dim, top)
+    lo1, s1 = _axis_grid(x, n, np.int64(1), dim, top)
+    lo2, s2 = _axis_grid(x, n, np.int64(2), dim, top)
     for i in range(n):
         c0 = min(int((x[i, 0] - lo0) * s0), top)
         c1 = min(int((x[i, 1] - lo1) * s1), top)
@@ -140,7 +141,7 @@ def _query(q0, q1, q2, h_q, skip, code_base, xs, hs, n, n_leaves, node_lo, node_
     to out[count:cap] (counting on past cap); returns the new count. Depth-first, left child
     first, without a stack: the complete heap layout gives the next node arithmetically, and
     the leaves are visited in increasing particle order."""
-    node = 1
+    node = np.int64(1)  # not the literal 1: `_box_distance2` would compile for it too
     while True:
         reach = SUPPORT * max(h_q, node_hmax[node])
         if _box_distance2(q0, q1, q2, node, node_lo, node_hi) < reach * reach:
@@ -262,7 +263,7 @@ def _box_tests(q0, q1, q2, h_q, lowest, n_found, boxes, passed):
         passed[k] = near & (boxes[BOX_END + k] > lowest)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves, node_lo,
                  node_hi, node_hmax, rot, shift, scratch, row0, counts, cap, upper, boxes,
                  passed):  # fmt: skip
@@ -309,7 +310,7 @@ def _test_leaves(first_i, last_i, t, near, leaves, n_found, xs, hs, n, n_leaves,
         counts[i] = c
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, node_hmax,
                  rot, shift, leaves, scratch, row0, counts, cap, upper, boxes,
                  passed):  # fmt: skip
@@ -328,7 +329,7 @@ def _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi, n
     h_group = node_hmax[me]
     room = leaves.shape[0]
     n_found = 0
-    node = 1
+    node = np.int64(1)  # not the literal 1: `_box_gap2` would compile for it too
     down = 0  # levels from node down to the leaves: its subtree ends before particle
     while n_leaves >> down > 1:  # (((node + 1) << down) - n_leaves) LEAF_SIZE
         down += 1
@@ -394,24 +395,24 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
             last_i = min(first_i + group_size, n)
             for i in range(first_i, last_i):
                 counts[i] = 0
-            _group_query(group, level, 0, near, xs, hs, n, n_leaves, node_lo, node_hi,
-                         node_hmax, rot, shift, leaves, scratch, first, counts, cap, upper,
-                         boxes, passed)  # fmt: skip
-            if normals is None:  # no mirrors: Numba prunes the images' code, never compiled
-                continue
-            for t in range(1, n_images):
-                if ok[t] == 0:
-                    continue
-                any_near = False
-                for i in range(first_i, last_i):
-                    reach_i = max(SUPPORT * hs[i], reach_all)
-                    near[i - first_i] = _image_near(xs[i, 0], xs[i, 1], xs[i, 2], t, normals,
-                                                    offsets, reach_i)  # fmt: skip
-                    any_near |= near[i - first_i]
-                if any_near:
-                    _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi,
-                                 node_hmax, rot, shift, leaves, scratch, first, counts,
-                                 cap, upper, boxes, passed)  # fmt: skip
+            for t in range(n_images):  # the reals (t = 0), then the images
+                if t > 0:
+                    if normals is None:  # no mirrors: Numba prunes the images' code
+                        break
+                    if ok[t] == 0:
+                        continue
+                    any_near = False
+                    for i in range(first_i, last_i):
+                        reach_i = max(SUPPORT * hs[i], reach_all)
+                        near[i - first_i] = _image_near(xs[i, 0], xs[i, 1], xs[i, 2], t,
+                                                        normals, offsets, reach_i)  # fmt: skip
+                        any_near |= near[i - first_i]
+                    if not any_near:
+                        continue
+                # one call site: Numba inlines the walk and its tests once
+                _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi,
+                             node_hmax, rot, shift, leaves, scratch, first, counts, cap, upper,
+                             boxes, passed)  # fmt: skip
     worst = 0
     for i in range(first, last):
         worst = max(worst, counts[i])

@@ -62,6 +62,22 @@ def test_the_twin_is_the_same_code_under_its_own_cache_name():
     assert fvsph.__dict__["_coupled_sweep"].targetoptions.get("parallel")  # module unchanged
 
 
+def test_a_variant_is_the_same_code_with_its_callee_replaced_under_its_own_cache_name():
+    """`jit.threaded_variant`: the force pass per pressure form compiles one term loop."""
+    from fvsph_cli.methods import pairs
+
+    mean_h, own_h = pairs._FORCE_PASSES
+    for variant, terms, suffix in ((mean_h, pairs._mean_h_terms, "mean_h"),
+                                   (own_h, pairs._own_h_terms, "own_h")):  # fmt: skip
+        assert variant.py_func.__code__ is pairs._force_pass.__code__
+        assert variant.py_func.__qualname__ == f"_force_pass__{suffix}"
+        assert variant.py_func.__globals__["_force_terms"] is terms
+        twin = variant.serial  # its serial twin keeps the replaced callee
+        assert twin.py_func.__qualname__ == f"_force_pass__{suffix}" + jit.SERIAL_SUFFIX
+        assert twin.py_func.__globals__["_force_terms"] is terms
+    assert pairs._force_terms is None  # the module itself unchanged
+
+
 @pytest.mark.parametrize("running, twin", [(1, "serial"), (2, "parallel")])
 def test_the_thread_count_picks_the_twin(monkeypatch, running, twin):
     monkeypatch.setattr(threads, "_running", running)

@@ -17,7 +17,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from fvsph_cli.jit import threaded_jit
+from fvsph_cli.jit import threaded_jit, threaded_variant
 from fvsph_cli.kernels import (
     dwdh_inverse,
     dwdr_inverse,
@@ -309,41 +309,47 @@ def _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij
 
 
 @njit(cache=True, error_model="numpy")
-def _force_terms(n, form, dim, flat, alpha, beta, h_i, inverse_h_i, inverse_hp_i, rho_i, cs_i,
-                 P_i, switch_i, f_i, q_i, u_i, work, terms):  # fmt: skip
-    """Each pair's terms of the force pass's sums. A loop per pressure form, neither with a
-    branch (MEAN_H is MEAN_H_WEIGHTED with f = 1: the same bits, as is the switch factor 1).
-    The kernel gradients at h_ij and h_i are the continuity pass's, computed again: in the
-    vectorised loop that took less time than storing them there and loading them here (16
-    bytes a pair: 73 MB a step for the full charge)."""
-    if form == OWN_H:
-        for c in range(n):
-            r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = (
-                _pair_viscosity(c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta)
-            )
-            gradient_i = dwdr_inverse(r, inverse_h_i, inverse_hp_i, dim) * inverse_r
-            inverse_h_j = work[INV_H_J + c]  # 1/h_j^(d+1) as `kernels.inverse_powers` makes it
-            gradient_j = dwdr_inverse(r, inverse_h_j, inverse_power(inverse_h_j, dim), dim)
-            coef = work[M_J + c] * (
-                f_i * P_i * gradient_i
-                + work[FP_J + c] * gradient_j * inverse_r
-                + pi_ij * gradient_ij
-            )
-            _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
-                               gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
-    else:
-        for c in range(n):
-            r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = (
-                _pair_viscosity(c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta)
-            )
-            coef = work[M_J + c] * (f_i * P_i + work[FP_J + c] + pi_ij)
-            coef *= gradient_ij
-            _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
-                               gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
+def _own_h_terms(n, dim, flat, alpha, beta, h_i, inverse_h_i, inverse_hp_i, rho_i, cs_i, P_i,
+                 switch_i, f_i, q_i, u_i, work, terms):  # fmt: skip
+    """Each pair's terms of the force pass's sums in the OWN_H form, with no branch. The kernel
+    gradients at h_ij and h_i are the continuity pass's, computed again: in the vectorised
+    loop that took less time than storing them there and loading them here (16 bytes a
+    pair: 73 MB a step for the full charge)."""
+    for c in range(n):
+        r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = _pair_viscosity(
+            c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta
+        )
+        gradient_i = dwdr_inverse(r, inverse_h_i, inverse_hp_i, dim) * inverse_r
+        inverse_h_j = work[INV_H_J + c]  # 1/h_j^(d+1) as `kernels.inverse_powers` makes it
+        gradient_j = dwdr_inverse(r, inverse_h_j, inverse_power(inverse_h_j, dim), dim)
+        coef = work[M_J + c] * (
+            f_i * P_i * gradient_i + work[FP_J + c] * gradient_j * inverse_r + pi_ij * gradient_ij
+        )
+        _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
+                           gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
 
 
-@threaded_jit
-def force_pass(
+@njit(cache=True, error_model="numpy")
+def _mean_h_terms(n, dim, flat, alpha, beta, h_i, inverse_h_i, inverse_hp_i, rho_i, cs_i, P_i,
+                  switch_i, f_i, q_i, u_i, work, terms):  # fmt: skip
+    """`_own_h_terms` in the MEAN_H and MEAN_H_WEIGHTED forms (MEAN_H is MEAN_H_WEIGHTED with
+    f = 1: the same bits, as is the switch factor 1)."""
+    for c in range(n):
+        r2, r, inverse_r, vr, inverse_gap, inverse_rho_ij, gradient_ij, pi_ij, mu = _pair_viscosity(
+            c, work, dim, flat, h_i, rho_i, cs_i, switch_i, alpha, beta
+        )
+        coef = work[M_J + c] * (f_i * P_i + work[FP_J + c] + pi_ij)
+        coef *= gradient_ij
+        _store_force_terms(c, work, terms, coef, r2, vr, inverse_gap, inverse_rho_ij,
+                           gradient_ij, pi_ij, mu, q_i, u_i)  # fmt: skip
+
+
+# A run uses one pressure form: each force pass variant compiles one term loop
+# (`force_pass`; the slab's first run compiles 1.5 s less).
+_force_terms = None  # bound per variant: _own_h_terms or _mean_h_terms
+
+
+def _force_pass(
     form,
     dim,
     n_real,
@@ -412,7 +418,7 @@ def force_pass(
                 n = np.int64(k1 - k0)
                 _gather_force(x0, x1, x2, v0, v1, v2, partners[i, PMAT], partners, idx, k0, n,
                               work)  # fmt: skip
-                _force_terms(n, form, dim, flat, alpha, beta, h[i], inverse_h[i],
+                _force_terms(n, dim, flat, alpha, beta, h[i], inverse_h[i],
                              inverse_h_power[i], rho[i], cs[i], P_i, switch_i, f_i,
                              heat_coefficient[i], u[i], work, terms)  # fmt: skip
                 for c in range(n):  # in list order: the bits of the loop over pairs
@@ -429,6 +435,18 @@ def force_pass(
             acc[i, 2] = az
             du[i] = P_i * drho_energy[i] + visc_work + heat
             mu_max[i] = mu_i
+
+
+_FORCE_PASSES = (  # by form == OWN_H
+    threaded_variant(_force_pass, "mean_h", _force_terms=_mean_h_terms),
+    threaded_variant(_force_pass, "own_h", _force_terms=_own_h_terms),
+)
+
+
+def force_pass(form: int, *args) -> None:
+    """`_force_pass` (its arguments after `form`) in the variant for `form`: each compiles
+    the term loop of its forms only."""
+    _FORCE_PASSES[form == OWN_H](form, *args)
 
 
 def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
