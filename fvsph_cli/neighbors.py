@@ -15,6 +15,9 @@ Mirror images across symmetry planes and walls are found the same way, by queryi
 the reflected position of i (reflecting the query is the same as reflecting the particles, a
 reflection being its own inverse); only images that some real particle needs become ghosts.
 
+On a line (1D without mirrors) a sweep along the sorted particles replaces the tree
+(`gather_pairs_line`): the same lists, less code to compile.
+
 The neighbours of i come out in increasing index of the extended array (sorted reals, then
 ghosts ordered by reflection and source): a function of the state alone, whatever the thread
 count, so that results are deterministic and a resumed run continues bit for bit.
@@ -35,7 +38,7 @@ GROUP_BLOCK = 64  # groups per parallel task (one candidate-leaf buffer each)
 LEAF_ROOM = 512  # candidate leaves a group collects before testing them (at most)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _axis_grid(x, n, a, dim, top):
     """(lowest coordinate, cells per metre) of axis a on a grid of top + 1 cells."""
     if a >= dim:
@@ -166,7 +169,7 @@ def _query(q0, q1, q2, h_q, skip, code_base, xs, hs, n, n_leaves, node_lo, node_
         node += 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _image_near(x0, x1, x2, t, normals, offsets, reach):
     """Whether a point lies within `reach` of every plane that image t reflects across."""
     for b in range(normals.shape[0]):
@@ -177,7 +180,7 @@ def _image_near(x0, x1, x2, t, normals, offsets, reach):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def image_point(x0, x1, x2, t, rot, shift):
     """R_t x + d_t: the image of a point under mirror image t (zero entries of R_t skipped, so
     that a plane through the origin normal to an axis only flips the sign of a component)."""
@@ -190,7 +193,7 @@ def image_point(x0, x1, x2, t, rot, shift):
     return out[0], out[1], out[2]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi):
     """Squared distance between a box and a node's box (0 where they overlap)."""
     d2 = 0.0
@@ -203,7 +206,7 @@ def _box_gap2(lo0, lo1, lo2, hi0, hi1, hi2, node, node_lo, node_hi):
     return d2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _image_box(me, t, rot, shift, node_lo, node_hi):
     """The box around the image of node me's box under mirror image t (its 8 corners' images;
     t = 0, the identity: the box itself)."""
@@ -413,6 +416,62 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
                 _group_query(group, level, t, near, xs, hs, n, n_leaves, node_lo, node_hi,
                              node_hmax, rot, shift, leaves, scratch, first, counts, cap, upper,
                              boxes, passed)  # fmt: skip
+    worst = 0
+    for i in range(first, last):
+        worst = max(worst, counts[i])
+    return worst
+
+
+
+# On a line (1D, no mirrors) the sorted particles are in order of x (a 1D Morton key is x's
+# cell on a grid of 2^30 cells; a stable sort keeps a cell's particles in their input order,
+# so x may step back by at most one cell), and a sweep finds each particle's neighbours
+# without the tree: what `gather_pairs` finds, in the same order (increasing j), by the same
+# test. The slab's first run compiles it instead of the tree and its walk (2.5 s less).
+LINE_MARGIN_CELLS = 2.0  # how far past the reach a sweep goes: x steps back by one cell at most
+
+
+@threaded_jit
+def gather_pairs_line(xs, hs, n, cap, scratch, counts, first=0, last=-1, upper=False):
+    """`gather_pairs` for particles on a line (positions on axis 0 only) with no mirror images:
+    the neighbour codes (real j) of the sorted reals i in [first, last) into
+    scratch[i - first, :cap], counts[i] counting on past cap; with `upper` j > i only;
+    returns the longest. Each particle's sweep runs from i down, then up, while the
+    coordinate gap is within 2 max(h) plus LINE_MARGIN_CELLS Morton cells (`morton_keys`'
+    grid): no particle past the stop can be within reach."""
+    last = n if last < 0 else last
+    lo = hi = xs[0, 0]
+    h_max = 0.0
+    for j in range(n):
+        lo = min(lo, xs[j, 0])
+        hi = max(hi, xs[j, 0])
+        h_max = max(h_max, hs[j])
+    sweep = SUPPORT * h_max + LINE_MARGIN_CELLS * (hi - lo) / ((1 << KEY_BITS) - 1)
+    for i in prange(first, last):
+        q0 = xs[i, 0]
+        q1 = xs[i, 1]
+        q2 = xs[i, 2]
+        h_q = hs[i]
+        lowest = i + 1
+        if not upper:
+            while lowest > 0 and q0 - xs[lowest - 1, 0] <= sweep:
+                lowest -= 1
+        highest = i + 1
+        while highest < n and xs[highest, 0] - q0 <= sweep:
+            highest += 1
+        c = 0
+        for j in range(lowest, highest):
+            if j == i:
+                continue
+            unsigned = np.uint64(j)  # no wraparound check per access (methods/pairs.py)
+            d0 = q0 - xs[unsigned, 0]
+            d1 = q1 - xs[unsigned, 1]
+            d2 = q2 - xs[unsigned, 2]
+            rad = SUPPORT * max(h_q, hs[unsigned])
+            if c < cap:  # `_test_leaves`' test and write, the same bits
+                scratch[i - first, c] = j
+            c += d0 * d0 + d1 * d1 + d2 * d2 < rad * rad
+        counts[i] = c
     worst = 0
     for i in range(first, last):
         worst = max(worst, counts[i])

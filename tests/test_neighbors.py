@@ -152,3 +152,61 @@ def test_walk_per_group_counts_past_a_full_scratch():
     assert worst == counts.max() > cap
     assert np.array_equal(short_counts, counts)
     assert np.array_equal(short, full[:, :cap])
+
+
+# (particles, layout): random on [0, 1); in clumps with coincident positions and equal keys
+# (a 1D Morton cell holds several particles, in input order); spread far apart with h 300
+# times larger on the far ones (products expanding into vacuum)
+LINES = [(1, "random"), (9, "random"), (1000, "random"), (600, "clumps"), (400, "spread")]
+
+
+def _line(n, layout):
+    rng = np.random.default_rng(n)
+    x = np.zeros((n, 3))
+    h = (0.6 + 30.0 * rng.random(n) ** 8) / n
+    if layout == "random":
+        x[:, 0] = rng.random(n)
+    elif layout == "clumps":  # 60 positions, each 10 times, some 1e-13 apart (one cell)
+        x[:, 0] = np.repeat(rng.random(60), 10) + 1e-13 * rng.integers(0, 2, n)
+        rng.shuffle(x[:, 0])
+        h = np.full(n, 0.01)
+    else:
+        x[:300, 0] = rng.random(300) * 0.1
+        x[300:, 0] = -rng.random(n - 300) * 50.0
+        h = np.where(np.arange(n) < 300, 0.0015, 0.5)
+    return x, h
+
+
+@pytest.mark.parametrize(("n", "layout"), LINES)
+def test_line_sweep_gives_the_tree_walks_lists(monkeypatch, n, layout):
+    """`gather_pairs_line` (1D without mirrors) finds what the tree's walk finds, in the same
+    order, whole and upper lists, by chunks, and counting on past a small scratch: the
+    serial and the parallel code."""
+    from fvsph_cli import threads
+    from fvsph_cli.neighbors import gather_pairs, gather_pairs_line
+
+    x, h = _line(n, layout)
+    _, xs, hs, leaves, lo, hi, hmax = sorted_tree(x, h, 1)
+    ok = np.ones(1, np.int64)
+    none = (None, np.zeros(0), np.zeros((1, 3, 3)), np.zeros((1, 3)), ok)
+    for upper in (False, True):
+        want, want_counts = np.full((n, n), -1, np.int32), np.zeros(n, np.int64)
+        worst = gather_pairs(xs, hs, n, leaves, lo, hi, hmax, *none, n, want, want_counts, 512,
+                             0, -1, upper)  # fmt: skip
+        assert n < 9 or want_counts.sum() > 2 * n  # not vacuous
+        for twin, running in (("serial", 1), ("parallel", 2)):
+            monkeypatch.setattr(threads, "_running", running)
+            for cap, chunk in ((n, n), (3, 7)):
+                got, got_counts = np.full((n, cap), -1, np.int32), np.zeros(n, np.int64)
+                search = getattr(gather_pairs_line, twin)
+                longest = 0
+                for first in range(0, n, chunk):
+                    last = min(first + chunk, n)
+                    rows = got[first:last]
+                    longest = max(longest, search(xs, hs, n, cap, rows, got_counts, first, last,
+                                                  upper))  # fmt: skip
+                assert longest == worst
+                assert np.array_equal(got_counts, want_counts), (twin, cap, upper)
+                for i in range(n):
+                    kept = min(cap, want_counts[i])
+                    assert np.array_equal(got[i, :kept], want[i, :kept]), (twin, cap, upper, i)

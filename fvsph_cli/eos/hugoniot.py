@@ -25,7 +25,7 @@ from numba import njit
 POLE_FRACTION = 0.95
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def hugoniot_pressure_sound_sq(rho, e, rho0, c0, s, gamma0):
     """(p, c^2) at density rho (kg/m^3) and specific energy e (J/kg, 0 at rest at rho0).
 

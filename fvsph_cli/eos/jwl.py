@@ -349,7 +349,7 @@ def _ignition_growth_markdown() -> list[str]:
 # --------------------------------------------------------------------------- Numba kernels
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def jwl_pressure(rho, e, rho0, A, B, R1, R2, omega):
     """Pressure of the products at density rho (kg/m^3) and specific energy e (J/kg)."""
     V = rho0 / rho
@@ -360,7 +360,7 @@ def jwl_pressure(rho, e, rho0, A, B, R1, R2, omega):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def jwl_sound_speed_sq(rho, e, rho0, A, B, R1, R2, omega):
     """Isentropic c^2 = (dp/drho)_e + (p/rho^2)(dp/de)_rho; may be < 0 far off the isentrope."""
     V = rho0 / rho
@@ -390,7 +390,7 @@ def pressure_sound(params, rho, e, lam):
     return shared_pressure_sound(params, rho, e, lam)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shared_pressure_sound(params, rho, e, lam):
     """(p, c) of one particle without the equilibrium mixture: p = lam p_JWL, plus
     (1 - lam) p_unreacted where the unlit solid has a Hugoniot (unreacted_c0 > 0) or an
@@ -592,7 +592,7 @@ def mixture_states(params, idx, rho, e, lam, p, cs, rho_s):
         p[i], cs[i] = pressure_sound(params, rho[i], e[i], lam[i])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def unreacted_jwl(params, rho, e_u):
     """(p, c^2) of the unlit solid's own JWL at rho and its specific energy e_u (zero of the
     JWL's energy: p = 0 at rest at rho0 for e_u = params[16]). Tension is floored at 0 as

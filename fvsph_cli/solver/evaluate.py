@@ -32,6 +32,7 @@ from fvsph_cli.neighbors import (
     build_tree,
     full_rows,
     gather_pairs,
+    gather_pairs_line,
     ghost_indices,
     lower_counts,
     morton_keys,
@@ -290,13 +291,16 @@ class Evaluator:
         tests: the quarter charge's search at 21.6 us 39 -> 23 ms in isolation). Raises
         Failure("h_runaway") when a list passes `neighbour_limit`."""
         ws = self.ws
-        leaves = tree_leaves(n)
-        lo = ws.get("node_lo", 2 * leaves, width=3)
-        hi = ws.get("node_hi", 2 * leaves, width=3)
-        hmax = ws.get("node_hmax", 2 * leaves)
-        build_tree(xs, hs, n, leaves, lo, hi, hmax)
+        if self._on_a_line(state):  # no tree: `gather_pairs_line`
+            tree = (xs, hs, n)
+        else:
+            leaves = tree_leaves(n)
+            lo = ws.get("node_lo", 2 * leaves, width=3)
+            hi = ws.get("node_hi", 2 * leaves, width=3)
+            hmax = ws.get("node_hmax", 2 * leaves)
+            build_tree(xs, hs, n, leaves, lo, hi, hmax)
+            tree = (xs, hs, n, leaves, lo, hi, hmax)
         self.cap_at_start = self.cap
-        tree = (xs, hs, n, leaves, lo, hi, hmax)
         counts = ws.get("nb_counts", n, np.int64)
         half_start = ws.get("nb_half_start", n + 1, np.int64)
         half_start[0] = 0
@@ -337,12 +341,9 @@ class Evaluator:
         images), grown until the longest fits. A half list past the limit (below) makes its
         whole list pass it: `_runaway` then, before the scratch grows."""
         n = tree[2]
-        normals = self._search_normals()
         while True:
             scratch = self.ws.get("nb_scratch", last - first, np.int32, width=self.half_cap)
-            worst = gather_pairs(*tree, normals, self.offsets, self.rot, self.shift,
-                                 self.image_ok, self.half_cap, scratch, counts, LEAF_ROOM,
-                                 first, last, True)  # fmt: skip
+            worst = self._gather(tree, self.half_cap, scratch, counts, first, last, True)
             if worst > self._limit(n) and worst > self.cap_at_start:
                 raise self._runaway_counted(tree, perm, state)
             if worst <= self.half_cap:
@@ -370,10 +371,21 @@ class Evaluator:
         counts = self.ws.get("nb_whole_counts", n, np.int64)
         scratch = self.ws.get("nb_scratch", min(SEARCH_CHUNK, n), np.int32, width=1)
         for first in range(0, n, SEARCH_CHUNK):
-            gather_pairs(*tree, self._search_normals(), self.offsets, self.rot, self.shift,
-                         self.image_ok, 1, scratch, counts, LEAF_ROOM, first,
-                         min(first + SEARCH_CHUNK, n), False)  # fmt: skip
+            self._gather(tree, 1, scratch, counts, first, min(first + SEARCH_CHUNK, n), False)
         return self._runaway(int(counts.max()), counts, tree[1], perm, state)
+
+    def _on_a_line(self, state: State) -> bool:
+        """1D without mirror images: the sweep of `gather_pairs_line` instead of the tree."""
+        return state.dim == 1 and self.image_ok.shape[0] == 1
+
+    def _gather(self, tree, cap, scratch, counts, first: int, last: int, upper: bool) -> int:
+        """The search of [first, last): on a line the sweep (tree = (xs, hs, n)), else the
+        tree's walk."""
+        if len(tree) == 3:
+            return gather_pairs_line(*tree, cap, scratch, counts, first, last, upper)
+        return gather_pairs(*tree, self._search_normals(), self.offsets, self.rot, self.shift,
+                            self.image_ok, cap, scratch, counts, LEAF_ROOM, first, last,
+                            upper)  # fmt: skip
 
     def _search_normals(self) -> np.ndarray | None:
         """The mirror planes' normals for `gather_pairs`; None without mirrors (its reals-only
