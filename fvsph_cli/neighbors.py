@@ -422,7 +422,6 @@ def gather_pairs(xs, hs, n, n_leaves, node_lo, node_hi, node_hmax, normals, offs
     return worst
 
 
-
 # On a line (1D, no mirrors) the sorted particles are in order of x (a 1D Morton key is x's
 # cell on a grid of 2^30 cells; a stable sort keeps a cell's particles in their input order,
 # so x may step back by at most one cell), and a sweep finds each particle's neighbours

@@ -52,6 +52,12 @@ def copy_to_ghosts(arr, n_real, ghost_src):
         arr[n_real + g] = arr[ghost_src[g]]
 
 
+def to_ghosts(arr, n_real: int, ghost_src) -> None:
+    """`copy_to_ghosts` from Python: not called (nor compiled) without ghosts."""
+    if ghost_src.shape[0]:
+        copy_to_ghosts(arr, n_real, ghost_src)
+
+
 @njit(cache=True)
 def copy_values(n, src, dst):
     for i in range(n):
@@ -460,7 +466,7 @@ def continuity(grad_h: bool, dim: int, n_real: int, arrays: dict, nbr) -> None:
                     a.get("flat_gradient", False), a["inverse_h"], a["inverse_h_power"],
                     a["pair_kernel"], a["own_kernel"], a["partners"],
                     a["area_form"])  # fmt: skip
-    copy_to_ghosts(a["divv"], n_real, a["ghost_src"])
+    to_ghosts(a["divv"], n_real, a["ghost_src"])
 
 
 _NO_SWITCH = np.ones(1)
@@ -485,7 +491,7 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
 
         rings.forces(form, a["curvature"], dim, n_real, a, nbr, coefficients)
         return
-    copy_to_ghosts(a["f"], n_real, a["ghost_src"])
+    to_ghosts(a["f"], n_real, a["ghost_src"])
     particle_terms(a["h"].shape[0], a["p"], a["rho"], a["h"], a["cs"], a["divv"],
                    *coefficients[2:], a["pressure_term"], a["heat_coefficient"])  # fmt: skip
     switched, switch = viscosity_switch(a)

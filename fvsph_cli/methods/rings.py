@@ -46,9 +46,9 @@ from fvsph_cli.jit import threaded_jit
 from fvsph_cli.kernels import dwdr_inverse
 from fvsph_cli.methods.pairs import (
     MEAN_H,
-    copy_to_ghosts,
     inverse_distance,
     particle_terms,
+    to_ghosts,
     viscosity_pi,
     viscosity_switch,
 )
@@ -208,7 +208,7 @@ def curvilinear_terms(n_real, curvature, x, v, rho, p, acc, drho, du, drho_physi
 def forces(form: int, curvature: int, dim: int, n_real: int, arrays: dict, nbr, coefficients):
     """The area-form force pass over the extended arrays (f to the ghosts first)."""
     a = arrays
-    copy_to_ghosts(a["f"], n_real, a["ghost_src"])
+    to_ghosts(a["f"], n_real, a["ghost_src"])
     n_all = a["h"].shape[0]
     particle_terms(n_all, a["p"], a["rho"], a["h"], a["cs"], a["divv"], *coefficients[2:],
                    a["pressure_term"], a["heat_coefficient"])  # fmt: skip

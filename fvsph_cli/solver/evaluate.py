@@ -291,16 +291,15 @@ class Evaluator:
         tests: the quarter charge's search at 21.6 us 39 -> 23 ms in isolation). Raises
         Failure("h_runaway") when a list passes `neighbour_limit`."""
         ws = self.ws
-        if self._on_a_line(state):  # no tree: `gather_pairs_line`
-            tree = (xs, hs, n)
-        else:
-            leaves = tree_leaves(n)
-            lo = ws.get("node_lo", 2 * leaves, width=3)
-            hi = ws.get("node_hi", 2 * leaves, width=3)
-            hmax = ws.get("node_hmax", 2 * leaves)
-            build_tree(xs, hs, n, leaves, lo, hi, hmax)
-            tree = (xs, hs, n, leaves, lo, hi, hmax)
+        if self._on_a_line(state):
+            return self._line_pairs(xs, hs, n, perm, state)
+        leaves = tree_leaves(n)
+        lo = ws.get("node_lo", 2 * leaves, width=3)
+        hi = ws.get("node_hi", 2 * leaves, width=3)
+        hmax = ws.get("node_hmax", 2 * leaves)
+        build_tree(xs, hs, n, leaves, lo, hi, hmax)
         self.cap_at_start = self.cap
+        tree = (xs, hs, n, leaves, lo, hi, hmax)
         counts = ws.get("nb_counts", n, np.int64)
         half_start = ws.get("nb_half_start", n + 1, np.int64)
         half_start[0] = 0
@@ -333,17 +332,39 @@ class Evaluator:
             ghost_indices(n, start, idx, ghost_id)
         return (start, idx), ghost_src[:n_ghost], ghost_refl[:n_ghost]
 
+    def _line_pairs(self, xs, hs, n: int, perm: np.ndarray, state: State):
+        """`_pairs` on a line (1D without mirrors): the sweep (`gather_pairs_line`, tree =
+        (xs, hs, n)) finds the whole lists at once, the same as the halves made whole, with
+        nothing to transpose (and no ghosts)."""
+        ws = self.ws
+        self.cap_at_start = self.cap
+        tree = (xs, hs, n)
+        counts = ws.get("nb_line_counts", n, np.int64)
+        start = ws.get("nb_start", n + 1, np.int64)
+        start[0] = 0
+        idx = ws.get("nb_idx", 0, np.int32)
+        for first in range(0, n, SEARCH_CHUNK):
+            last = min(first + SEARCH_CHUNK, n)
+            scratch = self._search_chunk(tree, counts, first, last, perm, state, upper=False)
+            total = int(start[first] + counts[first:last].sum())
+            idx = ws.grow("nb_idx", total, int(start[first]), np.int32)
+            pack_rows(first, last, scratch, counts, start, idx)
+        self._check_lists(tree, counts, perm, state)
+        no_ghosts = ws.get("ghost_src", 0, np.int64)
+        return (start, idx), no_ghosts, no_ghosts
+
     def _limit(self, n: int) -> int:
         return max(self.neighbour_limit, SCRATCH_BYTES // (4 * n))
 
-    def _search_chunk(self, tree, counts, first, last, perm, state):
+    def _search_chunk(self, tree, counts, first, last, perm, state, upper: bool = True):
         """The scratch rows of the upper lists of [first, last) (the reals j > i, then the
-        images), grown until the longest fits. A half list past the limit (below) makes its
-        whole list pass it: `_runaway` then, before the scratch grows."""
+        images; with upper False the whole lists), grown until the longest fits. A half list
+        past the limit (below) makes its whole list pass it: `_runaway` then, before the
+        scratch grows."""
         n = tree[2]
         while True:
             scratch = self.ws.get("nb_scratch", last - first, np.int32, width=self.half_cap)
-            worst = self._gather(tree, self.half_cap, scratch, counts, first, last, True)
+            worst = self._gather(tree, self.half_cap, scratch, counts, first, last, upper)
             if worst > self._limit(n) and worst > self.cap_at_start:
                 raise self._runaway_counted(tree, perm, state)
             if worst <= self.half_cap:

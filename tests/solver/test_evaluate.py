@@ -149,3 +149,47 @@ def test_runaway_of_a_whole_list_whose_half_is_short(monkeypatch):
     perm = ev.ws.get("perm", state.n, np.int64)
     assert err.value.code == "h_runaway"
     assert tuple(err.value.ids) == (state.ids[perm[int(np.argmax(whole))]],)
+
+
+def _slab():
+    """The 1D slab, its velocities random: no mirrors, so the search is the line's sweep."""
+    case = load_case(CASES / "tnt_slab_1d.toml", [])
+    state = build_state(case)
+    state.v[:, 0] = np.random.default_rng(2).normal(0.0, 100.0, state.n)
+    return case, state
+
+
+def test_a_line_gets_the_tree_walks_lists_and_failures(monkeypatch):
+    """1D without mirrors: the sweep's whole lists (no halves, no tree) are those of the tree
+    walk made whole, and so are the rates and a runaway's failure, by chunks too."""
+    from fvsph_cli.solver import evaluate
+    from fvsph_cli.solver.failures import Failure
+
+    case, state = _slab()
+    got = {}
+    for line in (True, False):
+        monkeypatch.setattr(Evaluator, "_on_a_line", lambda self, s, line=line: line)
+        for size in (10**9, 16):
+            monkeypatch.setattr(evaluate, "SEARCH_CHUNK", size)
+            monkeypatch.setattr(evaluate, "SCRATCH_BYTES", 1 << 40)
+            s = build_state(case)
+            s.v[:] = state.v
+            ev = Evaluator(case)
+            ev(s)
+            start = ev.ws.get("nb_start", s.n + 1, np.int64).copy()
+            idx = ev.ws.get("nb_idx", int(start[-1]), np.int32).copy()
+            assert ("node_lo" in ev.ws._buffers) is not line  # the line builds no tree
+            s.h[s.n // 3] *= 8.0  # a runaway: its list past the limit and the room
+            ev.neighbour_limit = 20
+            monkeypatch.setattr(evaluate, "SCRATCH_BYTES", 0)
+            with pytest.raises(Failure) as err:
+                ev(s)
+            failure = (err.value.code, str(err.value), tuple(err.value.ids))
+            got[line, size] = (start, idx, {k: getattr(s, k).copy() for k in RATES}, failure)
+    want = got[False, 10**9]
+    assert want[3][0] == "h_runaway" and want[3][2] == (state.ids[state.n // 3],)
+    assert want[0][-1] > 4 * state.n  # not vacuous
+    for key, (start, idx, rates, failure) in got.items():
+        assert np.array_equal(start, want[0]) and np.array_equal(idx, want[1]), key
+        assert all(np.array_equal(rates[k], want[2][k]) for k in RATES), key
+        assert failure == want[3], key
