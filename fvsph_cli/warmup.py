@@ -3,11 +3,12 @@
 Numba compiles each function the first time a run calls it and keeps the machine code in its
 cache (`fvsph_cli/numba_cache.py`), so the first run of a kind of scene on a new machine (or
 after an upgrade) spends most of its time compiling: 8-15 s for the 1D slab on 2 cores,
-more for 3D (20-25 s for the quarter charge) and solids. `fvsph warmup` runs a few tiny built-in scenes for a few steps, one
-per code path (1D, 3D with mirror planes, r-z, with a metal with strength), the first alone
-(it compiles what they all share) and the rest side by side in separate processes, so that
-their compiling shares the cores; each on one thread (the serial code of small runs) and on
-two (the parallel code of large ones, `jit.py`). Nothing is written but the cache.
+more for 3D (20-25 s for the quarter charge) and solids. `fvsph warmup` runs a few tiny
+built-in scenes for a few steps, one per code path (1D, 3D with mirror planes, r-z, with a
+metal with strength), the first alone (it compiles what they all share) and the rest side by
+side in separate processes, so that their compiling shares the cores; each on one thread
+(the serial code of small runs) and on two (the parallel code of large ones, `jit.py`).
+Nothing is written but the cache.
 """
 
 from __future__ import annotations

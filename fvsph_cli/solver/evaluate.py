@@ -302,14 +302,7 @@ class Evaluator:
         tree = (xs, hs, n, leaves, lo, hi, hmax)
         counts = ws.get("nb_counts", n, np.int64)
         half_start = ws.get("nb_half_start", n + 1, np.int64)
-        half_start[0] = 0
-        half_idx = ws.get("nb_half_idx", 0, np.int32)
-        for first in range(0, n, SEARCH_CHUNK):
-            last = min(first + SEARCH_CHUNK, n)
-            scratch = self._search_chunk(tree, counts, first, last, perm, state)
-            total = int(half_start[first] + counts[first:last].sum())
-            half_idx = ws.grow("nb_half_idx", total, int(half_start[first]), np.int32)
-            pack_rows(first, last, scratch, counts, half_start, half_idx)
+        half_idx = self._search_lists(tree, counts, half_start, "nb_half_idx", perm, state, True)
         lower = ws.get("nb_lower", n, np.int64)
         n_blocks = 1 if one_thread() else min(numba.get_num_threads(), MAX_BLOCKS)
         blocks = ws.get("nb_blocks", n_blocks * n, np.int64).reshape(n_blocks, n)
@@ -341,17 +334,24 @@ class Evaluator:
         tree = (xs, hs, n)
         counts = ws.get("nb_line_counts", n, np.int64)
         start = ws.get("nb_start", n + 1, np.int64)
-        start[0] = 0
-        idx = ws.get("nb_idx", 0, np.int32)
-        for first in range(0, n, SEARCH_CHUNK):
-            last = min(first + SEARCH_CHUNK, n)
-            scratch = self._search_chunk(tree, counts, first, last, perm, state, upper=False)
-            total = int(start[first] + counts[first:last].sum())
-            idx = ws.grow("nb_idx", total, int(start[first]), np.int32)
-            pack_rows(first, last, scratch, counts, start, idx)
+        idx = self._search_lists(tree, counts, start, "nb_idx", perm, state, False)
         self._check_lists(tree, counts, perm, state)
         no_ghosts = ws.get("ghost_src", 0, np.int64)
         return (start, idx), no_ghosts, no_ghosts
+
+    def _search_lists(self, tree, counts, start, idx_name: str, perm, state, upper: bool):
+        """The lists (upper or whole) of every chunk, searched and packed into the CSR arrays
+        start and the buffer idx_name, grown as the chunks come; returns the idx array."""
+        ws = self.ws
+        start[0] = 0
+        idx = ws.get(idx_name, 0, np.int32)
+        for first in range(0, tree[2], SEARCH_CHUNK):
+            last = min(first + SEARCH_CHUNK, tree[2])
+            scratch = self._search_chunk(tree, counts, first, last, perm, state, upper)
+            total = int(start[first] + counts[first:last].sum())
+            idx = ws.grow(idx_name, total, int(start[first]), np.int32)
+            pack_rows(first, last, scratch, counts, start, idx)
+        return idx
 
     def _limit(self, n: int) -> int:
         return max(self.neighbour_limit, SCRATCH_BYTES // (4 * n))

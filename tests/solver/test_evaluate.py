@@ -26,6 +26,14 @@ def _sedov_octant():
     return case, state
 
 
+def _evaluated(ev: Evaluator, s):
+    """Evaluate s: (its neighbour lists' start and idx, its rates), copied."""
+    ev(s)
+    start = ev.ws.get("nb_start", s.n + 1, np.int64).copy()
+    idx = ev.ws.get("nb_idx", int(start[-1]), np.int32).copy()
+    return start, idx, {k: getattr(s, k).copy() for k in RATES}
+
+
 @pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 threads")
 def test_rates_are_bit_identical_on_one_and_two_threads():
     case, state = _sedov_octant()
@@ -88,10 +96,8 @@ def test_search_by_chunks_gives_the_lists_of_one_pass(monkeypatch, chunk):
         s = build_state(case)
         s.v[:] = state.v
         ev = Evaluator(case)
-        ev(s)
-        start = ev.ws.get("nb_start", s.n + 1, np.int64).copy()
-        idx = ev.ws.get("nb_idx", int(start[-1]), np.int32).copy()
-        results[size] = (start, idx, {k: getattr(s, k).copy() for k in RATES})
+        start, idx, rates = _evaluated(ev, s)
+        results[size] = (start, idx, rates)
         assert ev.ws._buffers["nb_scratch"].shape[0] <= int(1.25 * min(size, s.n)) + 16
     (start1, idx1, rates1), (start2, idx2, rates2) = results.values()
     assert state.n > 10 * chunk  # many chunks
@@ -175,9 +181,7 @@ def test_a_line_gets_the_tree_walks_lists_and_failures(monkeypatch):
             s = build_state(case)
             s.v[:] = state.v
             ev = Evaluator(case)
-            ev(s)
-            start = ev.ws.get("nb_start", s.n + 1, np.int64).copy()
-            idx = ev.ws.get("nb_idx", int(start[-1]), np.int32).copy()
+            start, idx, rates = _evaluated(ev, s)
             assert ("node_lo" in ev.ws._buffers) is not line  # the line builds no tree
             s.h[s.n // 3] *= 8.0  # a runaway: its list past the limit and the room
             ev.neighbour_limit = 20
@@ -185,7 +189,7 @@ def test_a_line_gets_the_tree_walks_lists_and_failures(monkeypatch):
             with pytest.raises(Failure) as err:
                 ev(s)
             failure = (err.value.code, str(err.value), tuple(err.value.ids))
-            got[line, size] = (start, idx, {k: getattr(s, k).copy() for k in RATES}, failure)
+            got[line, size] = (start, idx, rates, failure)
     want = got[False, 10**9]
     assert want[3][0] == "h_runaway" and want[3][2] == (state.ids[state.n // 3],)
     assert want[0][-1] > 4 * state.n  # not vacuous
