@@ -310,9 +310,8 @@ class Evaluator:
         whole = ws.get("nb_whole_counts", n, np.int64)
         np.add(lower, counts, out=whole)
         self._check_lists(tree, whole, perm, state)
-        start = ws.get("nb_start", n + 1, np.int64)
-        idx = ws.get("nb_idx", int(whole.sum()), np.int32)
-        full_rows(n, half_start, half_idx, lower, whole, blocks, start, idx)
+        # the ghosts, numbered on the half lists: they hold every image (the images' search
+        # has no j > i rule) and half the entries of the whole ones, which copy their codes
         n_images = self.image_ok.shape[0]
         n_codes = (n_images - 1) * n
         ghost_id = ws.get("ghost_id", n_codes, np.int64)
@@ -320,9 +319,13 @@ class Evaluator:
         ghost_refl = ws.get("ghost_refl", n_codes, np.int64)
         n_ghost = 0
         if n_images > 1:  # (not compiled at all by a case without mirrors)
-            n_ghost = number_ghosts(n, n_images, start, idx, ghost_id, ghost_src, ghost_refl)
+            n_ghost = number_ghosts(n, n_images, half_start, half_idx, ghost_id, ghost_src,
+                                    ghost_refl)  # fmt: skip
         if n_ghost:
-            ghost_indices(n, start, idx, ghost_id)
+            ghost_indices(n, half_start, half_idx, ghost_id)
+        start = ws.get("nb_start", n + 1, np.int64)
+        idx = ws.get("nb_idx", int(whole.sum()), np.int32)
+        full_rows(n, half_start, half_idx, lower, whole, blocks, start, idx)
         return (start, idx), ghost_src[:n_ghost], ghost_refl[:n_ghost]
 
     def _line_pairs(self, xs, hs, n: int, perm: np.ndarray, state: State):
