@@ -118,7 +118,7 @@ D0_TERM, DWDH_TERM, OWN_TERM = (row * PAIR_CHUNK for row in range(3))
 AX_TERM, AY_TERM, AZ_TERM, VISC_TERM, HEAT_TERM, MU_TERM = (row * PAIR_CHUNK for row in range(6))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def fill_geometry(n_all, x, v, h, m, partners):
     """The partner rows' x, v, h and m (the continuity pass's masses), reals and ghosts."""
     for i in range(n_all):
@@ -351,7 +351,7 @@ def _mean_h_terms(n, dim, flat, alpha, beta, h_i, inverse_h_i, inverse_hp_i, rho
 
 
 # A run uses one pressure form: each force pass variant compiles one term loop
-# (`force_pass`; the slab's first run compiles 1.5 s less).
+# (`force_pass`; the slab's first run compiled about 0.6 s less).
 _force_terms = None  # bound per variant: _own_h_terms or _mean_h_terms
 
 
@@ -364,18 +364,12 @@ def _force_pass(
     rho,
     u,
     h,
-    m,
-    p,
     cs,
     f,
-    divv,
-    material,
     start,
     idx,
     alpha,
     beta,
-    g1,
-    g2,
     drho_energy,
     acc,
     du,
@@ -498,11 +492,11 @@ def forces(form: int, dim: int, n_real: int, arrays: dict, nbr, coefficients) ->
     fill_partners(a["h"].shape[0], form, switched, a["rho"], a["cs"], a["f"],
                   a["pressure_term"], a["heat_coefficient"], a["u"], a["inverse_h"],
                   a["material"], switch, a["partners"])  # fmt: skip
-    force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
-               a["cs"], a["f"], a["divv"], a["material"], nbr[0], nbr[1], *coefficients,
-               a["drho"], a["acc"], a["du"], a["mu_max"], switched, switch,
-               a.get("flat_gradient", False), a["pressure_term"], a["heat_coefficient"],
-               a["inverse_h"], a["inverse_h_power"], a["partners"])  # fmt: skip
+    force_pass(form, dim, n_real, a["x"], a["v"], a["rho"], a["u"], a["h"], a["cs"], a["f"],
+               nbr[0], nbr[1], *coefficients[:2], a["drho"], a["acc"], a["du"], a["mu_max"],
+               switched, switch, a.get("flat_gradient", False), a["pressure_term"],
+               a["heat_coefficient"], a["inverse_h"], a["inverse_h_power"],
+               a["partners"])  # fmt: skip
 
 
 @njit(cache=True)

@@ -217,10 +217,9 @@ def test_the_chunked_passes_give_the_scalar_loops_bits(form_name):
     pairs.fill_partners(n, form, True, a["rho"], a["cs"], a["f"], pressure_term, heat, a["u"],
                         inverse_h, a["material"], a["switch"], partners)  # fmt: skip
     acc, du, mu_max = np.zeros((n, 3)), np.zeros(n), np.zeros(n)
-    pairs.force_pass(form, 3, n, a["x"], a["v"], a["rho"], a["u"], a["h"], a["m"], a["p"],
-                     a["cs"], a["f"], divv, a["material"], start, idx, 1.0, 2.0, 0.1, 1.0, d0,
-                     acc, du, mu_max, True, a["switch"], False, pressure_term, heat, inverse_h,
-                     inverse_hp, partners)  # fmt: skip
+    pairs.force_pass(form, 3, n, a["x"], a["v"], a["rho"], a["u"], a["h"], a["cs"], a["f"],
+                     start, idx, 1.0, 2.0, d0, acc, du, mu_max, True, a["switch"], False,
+                     pressure_term, heat, inverse_h, inverse_hp, partners)  # fmt: skip
     if form == pairs.MEAN_H:
         a = dict(a, f=np.ones(n))
     want_acc, want_mu = _reference_acceleration(a, start, idx, form, pair_kernel, own_kernel,
